@@ -1,0 +1,1 @@
+openfoam_add_application(lecosimFoam SOURCES lecosimFoam.C)

@@ -1,0 +1,97 @@
+#include "readGravitationalAcceleration.H"
+
+Info<< "Reading gas properties from constant/transportProperties\n" << endl;
+IOdictionary transportProperties
+(
+    IOobject
+    (
+        "transportProperties",
+        runTime.constant(),
+        mesh,
+        IOobject::MUST_READ_IF_MODIFIED,
+        IOobject::NO_WRITE
+    )
+);
+
+// Gas density and dynamic viscosity (Table 1 of the paper: 1.28 kg/m3, 1.7e-5 Pa s)
+const dimensionedScalar rhoGas("rhoGas", dimDensity, transportProperties);
+const dimensionedScalar muGas("muGas", dimDynamicViscosity, transportProperties);
+
+if (rhoGas.value() <= 0 || muGas.value() <= 0)
+{
+    FatalIOErrorInFunction(transportProperties)
+        << "rhoGas and muGas must be > 0; got rhoGas " << rhoGas.value()
+        << " kg/m3, muGas " << muGas.value() << " Pa s"
+        << exit(FatalIOError);
+}
+Info<< "    rhoGas " << rhoGas.value() << " kg/m3, muGas "
+    << muGas.value() << " Pa s" << nl << endl;
+
+Info<< "Reading field p [Pa]\n" << endl;
+volScalarField p
+(
+    IOobject("p", runTime.timeName(), mesh, IOobject::MUST_READ, IOobject::AUTO_WRITE),
+    mesh
+);
+if (p.dimensions() != dimPressure)
+{
+    FatalErrorInFunction
+        << "field p must be the pressure in Pa (dimensions [1 -1 -2 0 0 0 0]);"
+        << " got " << p.dimensions() << " in " << p.objectPath() << nl
+        << "    (lecosimFoam solves for the pressure, not the kinematic p/rho"
+        << " of incompressible OpenFOAM solvers)"
+        << exit(FatalError);
+}
+
+Info<< "Reading field U (interstitial gas velocity)\n" << endl;
+volVectorField U
+(
+    IOobject("U", runTime.timeName(), mesh, IOobject::MUST_READ, IOobject::AUTO_WRITE),
+    mesh
+);
+
+#include "createPhi.H"
+
+label pRefCell = 0;
+scalar pRefValue = 0.0;
+setRefCell(p, pimple.dict(), pRefCell, pRefValue);
+mesh.setFluxRequired(p.name());
+
+// Gas fraction eps_g the gas sees (from the coupler; 1 where there are no particles)
+volScalarField gasFraction
+(
+    IOobject
+    (
+        "gasFraction",
+        runTime.timeName(),
+        mesh,
+        IOobject::READ_IF_PRESENT,
+        IOobject::AUTO_WRITE
+    ),
+    mesh,
+    dimensionedScalar("one", dimless, 1.0),
+    zeroGradientFvPatchScalarField::typeName
+);
+
+surfaceScalarField gasFractionf("gasFractionf", fvc::interpolate(gasFraction));
+surfaceScalarField alphaPhi("alphaPhi", gasFractionf*phi);
+
+// Momentum exchange with the particles, per unit volume: the gas receives
+// exchangeExplicit - exchangeImplicit*U  (eq. 22, -S, split for semi-implicit drag)
+volScalarField exchangeImplicit
+(
+    IOobject("exchangeImplicit", runTime.timeName(), mesh, IOobject::NO_READ, IOobject::NO_WRITE),
+    mesh,
+    dimensionedScalar(dimDensity/dimTime, Zero),
+    zeroGradientFvPatchScalarField::typeName
+);
+volVectorField exchangeExplicit
+(
+    IOobject("exchangeExplicit", runTime.timeName(), mesh, IOobject::NO_READ, IOobject::NO_WRITE),
+    mesh,
+    dimensionedVector(dimForce/dimVolume, Zero),
+    zeroGradientFvPatchVectorField::typeName
+);
+
+// The previous gas fraction, for the time derivative of eq. 21 across a coupling step
+volScalarField gasFraction0("gasFraction0", gasFraction);

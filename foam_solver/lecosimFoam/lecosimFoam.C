@@ -1,0 +1,78 @@
+/*---------------------------------------------------------------------------*\
+  lecosim - Lagrangian-Eulerian co-simulation of gas-solid fluidized beds
+
+Application
+    lecosimFoam
+
+Description
+    Transient solver for the volume-averaged gas of a gas-solid fluidized bed
+    (van Wachem et al. 2001, eqs. 21-22): incompressible gas of constant
+    density rhoGas, gas fraction eps_g, PIMPLE pressure-velocity coupling in
+    the manner of DPMFoam's continuous phase.
+
+    The gas-particle momentum exchange enters semi-implicitly: an implicit
+    coefficient K [kg/m3/s] (-K U on the cell) and an explicit part, so that
+    the dense-bed time scale rhoGas eps_g / beta << dt stays stable.
+
+    U is the interstitial gas velocity, p the pressure in Pa.
+
+\*---------------------------------------------------------------------------*/
+
+#include "fvCFD.H"
+#include "pimpleControl.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "Transient solver for the volume-averaged gas of a gas-solid"
+        " fluidized bed (van Wachem et al. 2001, eqs. 21-22)."
+    );
+
+    #include "postProcess.H"
+
+    #include "addCheckCaseOptions.H"
+    #include "setRootCaseLists.H"
+    #include "createTime.H"
+    #include "createMesh.H"
+    #include "createControl.H"
+    #include "createFields.H"
+
+    Info<< "\nStarting time loop\n" << endl;
+
+    while (runTime.run())
+    {
+        ++runTime;
+
+        Info<< "Time = " << runTime.timeName() << nl << endl;
+
+        #include "gasFractionUpdate.H"
+
+        // --- Pressure-velocity PIMPLE corrector loop
+        while (pimple.loop())
+        {
+            #include "UEqn.H"
+
+            // --- Pressure corrector loop
+            while (pimple.correct())
+            {
+                #include "pEqn.H"
+            }
+        }
+
+        #include "gasContinuityErrs.H"
+
+        runTime.write();
+
+        runTime.printExecutionTime(Info);
+    }
+
+    Info<< "End\n" << endl;
+
+    return 0;
+}
+
+
+// ************************************************************************* //

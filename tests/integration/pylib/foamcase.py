@@ -1,0 +1,63 @@
+"""Small readers for the OpenFOAM ASCII files the integration tests check (no OpenFOAM python needed)."""
+import os
+import re
+import subprocess
+
+import numpy as np
+
+
+def read_dict_scalar(path, key):
+    """Value of a top-level `key value;` entry of an OpenFOAM dictionary."""
+    text = open(path).read()
+    m = re.search(r"^\s*%s\s+([-+0-9.eE]+)\s*;" % re.escape(key), text, re.M)
+    if not m:
+        raise KeyError("no scalar entry '%s' in %s" % (key, path))
+    return float(m.group(1))
+
+
+def read_internal_field(path):
+    """internalField of a volScalarField or volVectorField as an array (n,) or (n, 3)."""
+    text = open(path).read()
+    m = re.search(r"internalField\s+nonuniform\s+List<(scalar|vector)>\s*(\d+)\s*\(", text)
+    if not m:
+        m = re.search(r"internalField\s+uniform\s+([^;]+);", text)
+        if not m:
+            raise ValueError("cannot parse internalField of %s" % path)
+        raise ValueError("%s has a uniform internalField (%s); expected a solved field" % (path, m.group(1)))
+    kind, n = m.group(1), int(m.group(2))
+    body = text[m.end():]
+    if kind == "scalar":
+        vals = np.array(body.split(None, n)[:n], dtype=float)
+        return vals
+    nums = re.findall(r"\(([^()]*)\)", body[: body.index("\n)")])[:n]
+    return np.array([[float(x) for x in t.split()] for t in nums])
+
+
+def latest_time(case):
+    times = []
+    for d in os.listdir(case):
+        try:
+            times.append((float(d), d))
+        except ValueError:
+            pass
+    if not times:
+        raise RuntimeError("no time directories in %s" % case)
+    return max(times)[1]
+
+
+def openfoam_env():
+    """Run-time environment of the Debian OpenFOAM (as scripts/lib.sh openfoam_env sets it)."""
+    env = dict(os.environ)
+    env.setdefault("WM_PROJECT_DIR", "/usr/share/openfoam")
+    env.setdefault("FOAM_ETC", env["WM_PROJECT_DIR"] + "/etc")
+    env.setdefault("WM_PROJECT", "OpenFOAM")
+    return env
+
+
+def run(cmd, cwd, log):
+    """Runs cmd in cwd with the OpenFOAM environment, output to log; raises with the log's tail on failure."""
+    with open(os.path.join(cwd, log), "w") as f:
+        rc = subprocess.call(cmd, cwd=cwd, stdout=f, stderr=subprocess.STDOUT, env=openfoam_env())
+    if rc != 0:
+        tail = open(os.path.join(cwd, log)).read()[-3000:]
+        raise RuntimeError("%s failed with exit code %d; end of %s:\n%s" % (" ".join(cmd), rc, log, tail))
