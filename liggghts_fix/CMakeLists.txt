@@ -1,6 +1,7 @@
 # liggghts_fix: particle physics and the LIGGGHTS side of the coupling.
 #   collision/  plain C++ collision physics (no LIGGGHTS headers), unit-tested alone
 #   styles/     LIGGGHTS styles: thin adapters between LIGGGHTS atoms and collision/ or coupler/
+#   session/    a LIGGGHTS instance driven by another program (the gas solver), LIGGGHTS headers hidden
 #   app/        the drop-in LIGGGHTS executable that registers the styles
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/collision/CMakeLists.txt)
   add_subdirectory(collision)
@@ -22,10 +23,10 @@ foreach(h ${_style_headers})
 endforeach()
 file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/style_fix_lecosim.h CONTENT "${_style_fix}")
 
-add_library(lecosim_liggghts SHARED ${_style_sources} register/register_styles.cpp)
+add_library(lecosim_liggghts SHARED ${_style_sources} register/register_styles.cpp session/liggghts_session.cpp)
 add_library(lecosim::liggghts ALIAS lecosim_liggghts)
 target_include_directories(lecosim_liggghts
-  PUBLIC  ${CMAKE_CURRENT_SOURCE_DIR}/register
+  PUBLIC  ${CMAKE_CURRENT_SOURCE_DIR}/register ${CMAKE_CURRENT_SOURCE_DIR}/session
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/styles ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(lecosim_liggghts PUBLIC LIGGGHTS::LIGGGHTS lecosim::coupler)
 if(TARGET lecosim_collision)

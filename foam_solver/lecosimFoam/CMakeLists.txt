@@ -1,1 +1,3 @@
-openfoam_add_application(lecosimFoam SOURCES lecosimFoam.C)
+openfoam_add_application(lecosimFoam
+  SOURCES lecosimFoam.C particleCoupling.C
+  LIBS    lecosim::liggghts lecosim::coupler)

@@ -93,5 +93,38 @@ volVectorField exchangeExplicit
     zeroGradientFvPatchVectorField::typeName
 );
 
-// The previous gas fraction, for the time derivative of eq. 21 across a coupling step
-volScalarField gasFraction0("gasFraction0", gasFraction);
+// Inlets where eps_g u = superficialVelocity (transportProperties: superficialInlets (inlet);
+// superficialVelocity (0 0.9 0);), empty by default
+const wordRes superficialInletNames
+(
+    transportProperties.getOrDefault<wordRes>("superficialInlets", wordRes())
+);
+const labelList superficialInlets
+(
+    mesh.boundaryMesh().patchSet(superficialInletNames).sortedToc()
+);
+const vector superficialVelocity
+(
+    superficialInlets.empty()
+  ? vector::zero
+  : transportProperties.get<vector>("superficialVelocity")
+);
+forAll(superficialInlets, i)
+{
+    const label patchi = superficialInlets[i];
+    if (!isA<fixedValueFvPatchVectorField>(U.boundaryField()[patchi]))
+    {
+        FatalIOErrorInFunction(transportProperties)
+            << "superficialInlets: patch " << mesh.boundaryMesh()[patchi].name()
+            << " of U must be fixedValue, not "
+            << U.boundaryField()[patchi].type() << exit(FatalIOError);
+    }
+}
+Info<< "Superficial inlet velocity " << superficialVelocity << " m/s on patches "
+    << superficialInletNames << nl << endl;
+
+// LIGGGHTS in this process, and lecosim's coupler between it and the gas
+particleCoupling particles(mesh, rhoGas, muGas);
+particles.updateGasFraction(gasFraction);
+gasFractionf = fvc::interpolate(gasFraction);
+alphaPhi = gasFractionf*phi;

@@ -20,6 +20,8 @@ Description
 
 #include "fvCFD.H"
 #include "pimpleControl.H"
+#include "fixedValueFvPatchFields.H"
+#include "particleCoupling.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -49,6 +51,7 @@ int main(int argc, char *argv[])
         Info<< "Time = " << runTime.timeName() << nl << endl;
 
         #include "gasFractionUpdate.H"
+        particles.updateExchange(U, p, exchangeImplicit, exchangeExplicit);
 
         // --- Pressure-velocity PIMPLE corrector loop
         while (pimple.loop())
@@ -63,6 +66,9 @@ int main(int argc, char *argv[])
         }
 
         #include "gasContinuityErrs.H"
+
+        // Particles over the same step, with the forces of this step (explicit, as the paper)
+        particles.evolveParticles();
 
         runTime.write();
 

@@ -1,0 +1,290 @@
+/*---------------------------------------------------------------------------*\
+  lecosim - see particleCoupling.H
+\*---------------------------------------------------------------------------*/
+
+#include "particleCoupling.H"
+
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include "liggghts_session.h"
+#include "lecosim/coupler/exchange.hpp"
+
+namespace
+{
+
+using wallClock = std::chrono::steady_clock;
+
+double seconds(wallClock::time_point t0)
+{
+    return std::chrono::duration<double>(wallClock::now() - t0).count();
+}
+
+// The uniform Cartesian grid the mesh must be; lecosim's coupler then checks cell by cell.
+lecosim::coupler::UniformGrid gridOfMesh(const Foam::fvMesh& mesh)
+{
+    using namespace Foam;
+    const boundBox& bb = mesh.bounds();
+    const boundBox cell0(mesh.points(), mesh.cellPoints()[0], false);
+    const vector spacing = cell0.span();
+    const vector span = bb.span();
+
+    lecosim::coupler::UniformGrid::Index cells{};
+    for (direction d = 0; d < 3; ++d)
+    {
+        cells[d] = std::size_t(std::lround(span[d]/spacing[d]));
+    }
+    return lecosim::coupler::UniformGrid
+    (
+        {bb.min().x(), bb.min().y(), bb.min().z()},
+        {spacing.x(), spacing.y(), spacing.z()},
+        cells
+    );
+}
+
+} // namespace
+
+
+Foam::particleCoupling::particleCoupling
+(
+    const fvMesh& mesh,
+    const dimensionedScalar& rhoGas,
+    const dimensionedScalar& muGas
+)
+:
+    mesh_(mesh),
+    dict_
+    (
+        IOobject
+        (
+            "couplingProperties",
+            mesh.time().constant(),
+            mesh,
+            IOobject::READ_IF_PRESENT,
+            IOobject::NO_WRITE
+        )
+    ),
+    active_(dict_.getOrDefault<Switch>("particles", false)),
+    particleStepsPerGasStep_(0),
+    particleTime_(0),
+    exchangeTime_(0)
+{
+    if (!active_)
+    {
+        Info<< "Particles: off (no constant/couplingProperties or particles off):"
+            << " the gas alone" << nl << endl;
+        return;
+    }
+    if (Pstream::parRun())
+    {
+        FatalIOErrorInFunction(dict_)
+            << "coupled runs are serial in this version of lecosimFoam;"
+            << " run without -parallel (or set particles off)"
+            << exit(FatalIOError);
+    }
+
+    lecosim::coupler::ExchangeConfig config;
+    config.dragLaw = dict_.getOrDefault<word>("dragLaw", config.dragLaw);
+    config.porosity = dict_.getOrDefault<word>("porosity", config.porosity);
+    config.solidsAveraging =
+        dict_.getOrDefault<word>("solidsAveraging", config.solidsAveraging);
+    config.interpolation =
+        dict_.getOrDefault<word>("interpolation", config.interpolation);
+    config.porosityParameters.nu =
+        dict_.getOrDefault<scalar>("nu", config.porosityParameters.nu);
+    config.porosityParameters.depth =
+        dict_.getOrDefault<scalar>("depth", config.porosityParameters.depth);
+    config.minGasFraction =
+        dict_.getOrDefault<scalar>("minGasFraction", config.minGasFraction);
+    config.shearForce = dict_.getOrDefault<Switch>("shearForce", false);
+    config.gasDensity = rhoGas.value();
+    config.gasViscosity = muGas.value();
+
+    try
+    {
+        exchange_.reset(new lecosim::coupler::Exchange(gridOfMesh(mesh), config));
+    }
+    catch (const std::exception& e)
+    {
+        FatalIOErrorInFunction(dict_)
+            << "the coupler refused this case: " << e.what() << nl
+            << "    (lecosimFoam couples on a uniform Cartesian blockMesh mesh:"
+            << " one hex block, simpleGrading (1 1 1))"
+            << exit(FatalIOError);
+    }
+    Info<< "Coupler settings:" << nl << config.describe().c_str() << endl;
+
+    const fileName script =
+        mesh.time().path()/dict_.get<fileName>("liggghtsScript");
+    if (!isFile(script))
+    {
+        FatalIOErrorInFunction(dict_)
+            << "liggghtsScript " << script << " does not exist" << exit(FatalIOError);
+    }
+
+    mpi_.reset(new lecosim::MpiOwner());
+    lecosim::LiggghtsSessionOptions options;
+    options.inputScript = script;
+    options.logFile = mesh.time().path()/"log.liggghts";
+    try
+    {
+        liggghts_.reset(new lecosim::LiggghtsSession(options, MPI_COMM_WORLD));
+    }
+    catch (const std::exception& e)
+    {
+        FatalErrorInFunction << e.what() << exit(FatalError);
+    }
+
+    const scalar ratio = mesh.time().deltaTValue()/liggghts_->timestep();
+    particleStepsPerGasStep_ = label(std::lround(ratio));
+    if (particleStepsPerGasStep_ < 1 || mag(ratio - particleStepsPerGasStep_) > 1e-6*ratio)
+    {
+        FatalErrorInFunction
+            << "the gas time step (deltaT " << mesh.time().deltaTValue()
+            << " s in system/controlDict) must be a whole multiple of the"
+            << " LIGGGHTS timestep (" << liggghts_->timestep() << " s in "
+            << script << "); the ratio is " << ratio
+            << exit(FatalError);
+    }
+
+    checkMeshAndBox();
+
+    Info<< "Particles: " << particleCount() << " from " << script << ", "
+        << particleStepsPerGasStep_ << " LIGGGHTS steps per gas step" << nl << endl;
+}
+
+
+Foam::particleCoupling::~particleCoupling()
+{
+    // LIGGGHTS before MPI
+    liggghts_.reset();
+    mpi_.reset();
+}
+
+
+void Foam::particleCoupling::checkMeshAndBox() const
+{
+    const auto& grid = exchange_->grid();
+    const std::vector<double> centres
+    (
+        &mesh_.C().primitiveField()[0].x(),
+        &mesh_.C().primitiveField()[0].x() + 3*mesh_.nCells()
+    );
+    const auto lo = liggghts_->boxLower();
+    const auto hi = liggghts_->boxUpper();
+    try
+    {
+        grid.checkCellCentres(centres);
+        grid.checkDomain({lo[0], lo[1], lo[2]}, {hi[0], hi[1], hi[2]});
+    }
+    catch (const std::exception& e)
+    {
+        FatalErrorInFunction
+            << "mesh and LIGGGHTS box do not match: " << e.what() << nl
+            << "    LIGGGHTS box (" << lo[0] << " " << lo[1] << " " << lo[2] << ") ("
+            << hi[0] << " " << hi[1] << " " << hi[2] << "), mesh bounds "
+            << mesh_.bounds() << exit(FatalError);
+    }
+    if ((liggghts_->dimension() == 2) != grid.is2D())
+    {
+        FatalErrorInFunction
+            << "LIGGGHTS runs in dimension " << liggghts_->dimension()
+            << " but the mesh has " << grid.cells()[2] << " cell(s) in z;"
+            << " a 2D bed needs a mesh one cell deep, a 3D bed more than one"
+            << exit(FatalError);
+    }
+}
+
+
+void Foam::particleCoupling::updateGasFraction(volScalarField& gasFraction)
+{
+    if (!active_) return;
+    const auto t0 = wallClock::now();
+    try
+    {
+        exchange_->computeGasFraction(liggghts_->particles());
+    }
+    catch (const std::exception& e)
+    {
+        FatalErrorInFunction << e.what() << exit(FatalError);
+    }
+    const std::vector<double>& eps = exchange_->gasFraction();
+    scalarField& field = gasFraction.primitiveFieldRef();
+    forAll(field, celli)
+    {
+        field[celli] = eps[celli];
+    }
+    gasFraction.correctBoundaryConditions();
+    exchangeTime_ += seconds(t0);
+}
+
+
+void Foam::particleCoupling::updateExchange
+(
+    const volVectorField& U,
+    const volScalarField& p,
+    volScalarField& exchangeImplicit,
+    volVectorField& exchangeExplicit
+)
+{
+    if (!active_) return;
+    const auto t0 = wallClock::now();
+
+    const volVectorField gradP(fvc::grad(p));
+    const label n = mesh_.nCells();
+    gasVelocity_.assign(&U.primitiveField()[0].x(), &U.primitiveField()[0].x() + 3*n);
+    pressureGradient_.assign
+    (
+        &gradP.primitiveField()[0].x(), &gradP.primitiveField()[0].x() + 3*n
+    );
+
+    lecosim::coupler::GasFieldsView gas;
+    gas.velocity = {gasVelocity_.data(), gasVelocity_.size()};
+    gas.pressureGradient = {pressureGradient_.data(), pressureGradient_.size()};
+    try
+    {
+        exchange_->computeForces(liggghts_->particles(), gas);
+    }
+    catch (const std::exception& e)
+    {
+        FatalErrorInFunction << e.what() << exit(FatalError);
+    }
+
+    const std::vector<double>& K = exchange_->implicitCoefficient();
+    const std::vector<double>& S = exchange_->explicitSource();
+    scalarField& Kf = exchangeImplicit.primitiveFieldRef();
+    vectorField& Sf = exchangeExplicit.primitiveFieldRef();
+    forAll(Kf, celli)
+    {
+        Kf[celli] = K[celli];
+        Sf[celli] = vector(S[3*celli], S[3*celli + 1], S[3*celli + 2]);
+    }
+    exchangeImplicit.correctBoundaryConditions();
+    exchangeExplicit.correctBoundaryConditions();
+
+    const std::vector<double>& F = exchange_->particleForce();
+    std::copy(F.begin(), F.end(), liggghts_->gasForce());
+    exchangeTime_ += seconds(t0);
+}
+
+
+void Foam::particleCoupling::evolveParticles()
+{
+    if (!active_) return;
+    const auto t0 = wallClock::now();
+    liggghts_->run(particleStepsPerGasStep_);
+    particleTime_ += seconds(t0);
+}
+
+
+Foam::label Foam::particleCoupling::clampedCells() const
+{
+    return active_ ? label(exchange_->clampedCellCount()) : 0;
+}
+
+
+Foam::label Foam::particleCoupling::particleCount() const
+{
+    return active_ ? label(liggghts_->particleCount()) : 0;
+}

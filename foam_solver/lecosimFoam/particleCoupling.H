@@ -1,0 +1,114 @@
+/*---------------------------------------------------------------------------*\
+  lecosim - Lagrangian-Eulerian co-simulation of gas-solid fluidized beds
+
+Class
+    Foam::particleCoupling
+
+Description
+    The OpenFOAM end of the gas-particle coupling: runs LIGGGHTS in this
+    process (lecosim::LiggghtsSession) and translates between OpenFOAM fields
+    and the flat arrays of lecosim's coupler (lecosim::coupler::Exchange).
+    No physics here: the gas fraction, the particle forces and the momentum
+    source are the coupler's.
+
+    Settings: constant/couplingProperties, e.g.
+
+        particles        on;            // off: the gas alone
+        liggghtsScript   "in.liggghts"; // relative to the case
+        dragLaw          WenYu;         // WenYu | Gidaspow
+        porosity         A;             // A | B | C | XuYu | 3D
+        solidsAveraging  centreCounting;// centreCounting | areaWeighted
+        interpolation    areaWeighted;
+        nu               0.89;          // strategy B
+        shearForce       off;
+
+SourceFiles
+    particleCoupling.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef particleCoupling_H
+#define particleCoupling_H
+
+#include "fvCFD.H"
+
+#include <memory>
+#include <vector>
+
+namespace lecosim
+{
+    class MpiOwner;
+    class LiggghtsSession;
+    namespace coupler { class Exchange; }
+}
+
+namespace Foam
+{
+
+class particleCoupling
+{
+    const fvMesh& mesh_;
+
+    IOdictionary dict_;
+
+    //- Couple at all (off: the empty column)
+    const bool active_;
+
+    std::unique_ptr<lecosim::MpiOwner> mpi_;
+    std::unique_ptr<lecosim::LiggghtsSession> liggghts_;
+    std::unique_ptr<lecosim::coupler::Exchange> exchange_;
+
+    //- LIGGGHTS steps per gas step
+    label particleStepsPerGasStep_;
+
+    //- Flat buffers of gas fields handed to the coupler (3 per cell)
+    std::vector<double> gasVelocity_;
+    std::vector<double> pressureGradient_;
+
+    //- Wall time spent [s]: particles (LIGGGHTS), exchange (coupler + translation)
+    scalar particleTime_;
+    scalar exchangeTime_;
+
+    void checkMeshAndBox() const;
+
+public:
+
+    particleCoupling
+    (
+        const fvMesh& mesh,
+        const dimensionedScalar& rhoGas,
+        const dimensionedScalar& muGas
+    );
+
+    ~particleCoupling();
+
+    bool active() const { return active_; }
+
+    //- Particles -> grid: the gas fraction of the current particle positions
+    void updateGasFraction(volScalarField& gasFraction);
+
+    //- Forces on the particles from the gas (U, p) and the gas momentum source,
+    //  split into implicit coefficient and explicit part
+    void updateExchange
+    (
+        const volVectorField& U,
+        const volScalarField& p,
+        volScalarField& exchangeImplicit,
+        volVectorField& exchangeExplicit
+    );
+
+    //- Advance the particles over one gas step with the forces last set
+    void evolveParticles();
+
+    //- Cells whose gas fraction was clamped in the last update
+    label clampedCells() const;
+
+    label particleCount() const;
+
+    scalar particleTime() const { return particleTime_; }
+    scalar exchangeTime() const { return exchangeTime_; }
+};
+
+} // End namespace Foam
+
+#endif

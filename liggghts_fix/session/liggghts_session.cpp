@@ -1,0 +1,137 @@
+// lecosim - see liggghts_session.h
+#include "liggghts_session.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <vector>
+
+#include "atom.h"
+#include "domain.h"
+#include "fix_couple_gas.h"
+#include "input.h"
+#include "lammps.h"
+#include "lecosim_styles.h"
+#include "modify.h"
+#include "update.h"
+
+namespace lecosim {
+
+MpiOwner::MpiOwner() {
+  int initialised = 0;
+  MPI_Initialized(&initialised);
+  if (!initialised) {
+    MPI_Init(nullptr, nullptr);
+    initialisedHere_ = true;
+  }
+}
+
+MpiOwner::~MpiOwner() {
+  int finalised = 0;
+  MPI_Finalized(&finalised);
+  if (initialisedHere_ && !finalised) MPI_Finalize();
+}
+
+struct LiggghtsSession::Impl {
+  LAMMPS_NS::LAMMPS *lmp = nullptr;
+  LAMMPS_NS::FixCoupleGas *couple = nullptr;
+  bool ranOnce = false;
+};
+
+namespace {
+std::vector<char *> argv(std::vector<std::string> &words) {
+  std::vector<char *> out;
+  for (auto &w : words) out.push_back(w.data());
+  return out;
+}
+}  // namespace
+
+LiggghtsSession::LiggghtsSession(const LiggghtsSessionOptions &options, MPI_Comm comm)
+    : impl_(std::make_unique<Impl>()) {
+  std::vector<std::string> words{"liggghts", "-log", options.logFile};
+  if (!options.echoScreen) {
+    words.emplace_back("-screen");
+    words.emplace_back("none");
+  }
+  auto args = argv(words);
+  impl_->lmp = new LAMMPS_NS::LAMMPS(static_cast<int>(args.size()), args.data(), comm);
+  registerStyles(impl_->lmp);
+  impl_->lmp->input->file(options.inputScript.c_str());
+
+  LAMMPS_NS::Modify *modify = impl_->lmp->modify;
+  for (int i = 0; i < modify->nfix; ++i)
+    if (options.couplingFixStyle == modify->fix[i]->style)
+      impl_->couple = static_cast<LAMMPS_NS::FixCoupleGas *>(modify->fix[i]);
+  if (!impl_->couple)
+    throw std::runtime_error("LIGGGHTS input script '" + options.inputScript +
+                             "' defines no 'fix ID group-ID " + options.couplingFixStyle +
+                             "': the gas cannot act on the particles. Add the line "
+                             "'fix gas all couple/gas' to the script.");
+}
+
+LiggghtsSession::~LiggghtsSession() { delete impl_->lmp; }
+
+void LiggghtsSession::command(const std::string &line) { impl_->lmp->input->one(line.c_str()); }
+
+void LiggghtsSession::run(long steps) {
+  // The first run sets LIGGGHTS up (neighbour lists, forces); later ones continue where the
+  // previous one stopped, as CFDEMcoupling does.
+  const std::string pre = impl_->ranOnce ? "pre no" : "pre yes";
+  command("run " + std::to_string(steps) + " " + pre + " post no");
+  impl_->ranOnce = true;
+}
+
+double LiggghtsSession::timestep() const { return impl_->lmp->update->dt; }
+long LiggghtsSession::stepCount() const { return static_cast<long>(impl_->lmp->update->ntimestep); }
+int LiggghtsSession::dimension() const { return impl_->lmp->domain->dimension; }
+
+std::array<double, 3> LiggghtsSession::boxLower() const {
+  const double *b = impl_->lmp->domain->boxlo;
+  return {b[0], b[1], b[2]};
+}
+std::array<double, 3> LiggghtsSession::boxUpper() const {
+  const double *b = impl_->lmp->domain->boxhi;
+  return {b[0], b[1], b[2]};
+}
+std::array<bool, 3> LiggghtsSession::periodic() const {
+  const LAMMPS_NS::Domain *d = impl_->lmp->domain;
+  return {d->xperiodic != 0, d->yperiodic != 0, d->zperiodic != 0};
+}
+
+std::size_t LiggghtsSession::particleCount() const {
+  return static_cast<std::size_t>(impl_->lmp->atom->nlocal);
+}
+
+coupler::ParticlesView LiggghtsSession::particles() const {
+  LAMMPS_NS::Atom *atom = impl_->lmp->atom;
+  const std::size_t n = particleCount();
+  coupler::ParticlesView view;
+  // LAMMPS allocates its per-atom 2D arrays as one contiguous block: x[0] holds 3*nmax values.
+  view.position = {n ? atom->x[0] : nullptr, 3 * n};
+  view.velocity = {n ? atom->v[0] : nullptr, 3 * n};
+  view.radius = {atom->radius, n};
+  view.density = {atom->density, n};
+  return view;
+}
+
+double *LiggghtsSession::gasForce() {
+  return particleCount() ? impl_->couple->gas_force()[0] : nullptr;
+}
+
+std::array<double, 2> LiggghtsSession::kineticEnergies() const {
+  LAMMPS_NS::Atom *atom = impl_->lmp->atom;
+  const int n = atom->nlocal;
+  double local[2] = {0.0, 0.0};
+  for (int i = 0; i < n; ++i) {
+    const double r = atom->radius[i];
+    const double m = atom->density[i] * 4.0 / 3.0 * M_PI * r * r * r;  // the sphere's mass
+    const double *v = atom->v[i];
+    const double *w = atom->omega[i];
+    local[0] += 0.5 * m * (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    local[1] += 0.5 * (0.4 * m * r * r) * (w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);  // I = m d^2/10
+  }
+  double global[2];
+  MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_SUM, impl_->lmp->world);
+  return {global[0], global[1]};
+}
+
+}  // namespace lecosim

@@ -1,0 +1,74 @@
+// lecosim - a LIGGGHTS instance run by another program (the gas solver), one coupling interval
+// at a time. Hides LIGGGHTS' headers from the caller: the OpenFOAM solver includes this file only.
+#pragma once
+
+#include <mpi.h>
+
+#include <array>
+#include <memory>
+#include <string>
+
+#include "lecosim/coupler/exchange.hpp"
+
+namespace lecosim {
+
+// Who owns MPI, in one place: OpenFOAM's Pstream initialises and finalises MPI in a parallel run
+// (-parallel). In a serial run it does not start MPI, and LIGGGHTS needs it, so the first
+// MpiOwner initialises it and finalises it when it is destroyed.
+class MpiOwner {
+ public:
+  MpiOwner();
+  ~MpiOwner();
+  MpiOwner(const MpiOwner &) = delete;
+  MpiOwner &operator=(const MpiOwner &) = delete;
+
+ private:
+  bool initialisedHere_ = false;
+};
+
+struct LiggghtsSessionOptions {
+  std::string inputScript;               // LIGGGHTS input script, read at construction
+  std::string logFile = "log.liggghts";  // LIGGGHTS' -log
+  bool echoScreen = true;                // LIGGGHTS' screen output to stdout (else -screen none)
+  std::string couplingFixStyle = "couple/gas";
+};
+
+class LiggghtsSession {
+ public:
+  // Starts LIGGGHTS on comm, registers lecosim's styles, reads the input script (which sets up
+  // the particles but runs nothing that needs the gas) and finds its fix couple/gas.
+  // Throws std::runtime_error naming the script when it has no fix couple/gas.
+  LiggghtsSession(const LiggghtsSessionOptions &options, MPI_Comm comm);
+  ~LiggghtsSession();
+  LiggghtsSession(const LiggghtsSession &) = delete;
+  LiggghtsSession &operator=(const LiggghtsSession &) = delete;
+
+  // Executes one LIGGGHTS input line.
+  void command(const std::string &line);
+  // Advances the particles by `steps` LIGGGHTS steps with the gas forces last set.
+  void run(long steps);
+
+  double timestep() const;       // LIGGGHTS' dt [s]
+  long stepCount() const;        // LIGGGHTS' current step
+  int dimension() const;         // 2 or 3
+  std::array<double, 3> boxLower() const;
+  std::array<double, 3> boxUpper() const;
+  std::array<bool, 3> periodic() const;
+
+  std::size_t particleCount() const;  // local particles
+  // Positions, velocities, radii and densities of the local particles, viewed in place.
+  // Valid until the next run() or command().
+  coupler::ParticlesView particles() const;
+  // Force of the gas on each local particle [N] (3 per particle, on the sphere), written by the
+  // caller, added by fix couple/gas in every step of the next run().
+  double *gasForce();
+
+  // Translational and rotational kinetic energy of the spheres [J] (Fig. 4 of the paper).
+  std::array<double, 2> kineticEnergies() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace lecosim
