@@ -209,7 +209,7 @@ filterdiff_src() {
   ' "$1"
 }
 
-main() {
+setup_main() {
   local what=${1:-all}
   case "$what" in
     packages)          step "Debian packages" install_packages; step "MPI check" check_mpi ;;
@@ -222,4 +222,4 @@ main() {
 }
 
 # Sourced by other scripts for their functions, executed for the work.
-if [ "${BASH_SOURCE[0]}" = "$0" ]; then main "$@"; step_summary; fi
+if [ "${BASH_SOURCE[0]}" = "$0" ]; then setup_main "$@"; step_summary; fi

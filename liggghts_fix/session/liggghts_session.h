@@ -29,7 +29,7 @@ class MpiOwner {
 struct LiggghtsSessionOptions {
   std::string inputScript;               // LIGGGHTS input script, read at construction
   std::string logFile = "log.liggghts";  // LIGGGHTS' -log
-  bool echoScreen = true;                // LIGGGHTS' screen output to stdout (else -screen none)
+  bool echoScreen = false;               // LIGGGHTS' screen output to stdout (else only to logFile)
   std::string couplingFixStyle = "couple/gas";
 };
 
