@@ -18,7 +18,7 @@ if(NOT LECOSIM_PYTHON)
 endif()
 set(LECOSIM_TEST_PYLIB ${CMAKE_CURRENT_SOURCE_DIR}/integration/pylib)
 
-file(GLOB _groups LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/unit/* ${CMAKE_CURRENT_SOURCE_DIR}/integration/*)
+file(GLOB _groups LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/* ${CMAKE_CURRENT_SOURCE_DIR}/integration/*)
 list(SORT _groups)
 foreach(g ${_groups})
   if(EXISTS ${g}/CMakeLists.txt)

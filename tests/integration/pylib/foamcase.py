@@ -33,6 +33,18 @@ def read_internal_field(path):
     return np.array([[float(x) for x in t.split()] for t in nums])
 
 
+def read_patch_field(path, patch):
+    """`value` of one patch in the boundaryField of a field file, as an array."""
+    text = open(path).read()
+    m = re.search(r"\n\s*%s\s*\{[^}]*?value\s+nonuniform\s+List<scalar>\s*(\d+)\s*\(([^)]*)\)" % re.escape(patch), text)
+    if m:
+        return np.array(m.group(2).split(), dtype=float)
+    m = re.search(r"\n\s*%s\s*\{[^}]*?value\s+uniform\s+([-+0-9.eE]+)" % re.escape(patch), text)
+    if m:
+        return np.array([float(m.group(1))])
+    raise ValueError("no scalar value for patch '%s' in %s" % (patch, path))
+
+
 def latest_time(case):
     times = []
     for d in os.listdir(case):

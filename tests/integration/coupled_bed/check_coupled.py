@@ -1,0 +1,81 @@
+#!/usr/bin/env python3
+"""Smallest coupled run: the wachem2001 case with few particles for a few hundred gas steps,
+through the same run script a user runs. Checks, with values derived here:
+
+* no particle lost: LIGGGHTS still has every particle of the initial bed (thermo 'Atoms');
+* gas continuity with a moving bed: with a porosity linear in the solids volume (Xu & Yu, eq. 18)
+  and area weighting, the total solids volume on the grid is that of the particles, which only
+  move inside the column; so the total gas volume is constant and the gas flux through the
+  outlet equals the superficial inflow U W depth (the nonlinear eq. 17 would let the total gas
+  volume change as the bed expands);
+* every written field is finite.
+
+usage: check_coupled.py RUN_SCRIPT WORKDIR
+"""
+import os
+import shutil
+import subprocess
+import sys
+
+import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "pylib"))
+import foamcase  # noqa: E402
+
+U_SUPERFICIAL = 0.9
+PARTICLES = 400
+
+
+def main():
+    run_script, work = sys.argv[1:3]
+    case = os.path.join(work, "coupled_bed")
+    shutil.rmtree(case, ignore_errors=True)
+    cmd = [run_script, "--U", str(U_SUPERFICIAL), "--time", "0.03", "--particles", str(PARTICLES),
+           "--averaging", "areaWeighted", "--strategy", "XuYu", "--out", case, "--no-post"]
+    p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True)
+    print(p.stdout[-2000:])
+    if p.returncode != 0:
+        print("FAILED: %s exited with %d" % (" ".join(cmd), p.returncode))
+        return 1
+    failures = []
+
+    # LIGGGHTS' last thermo row: Step Atoms ...
+    atoms = None
+    for line in open(os.path.join(case, "log.liggghts")):
+        w = line.split()
+        if len(w) >= 2 and w[0].isdigit() and w[1].isdigit():
+            atoms = int(w[1])
+    print("particles at the end: %s of %d" % (atoms, PARTICLES))
+    if atoms != PARTICLES:
+        failures.append("particle count %s != %d" % (atoms, PARTICLES))
+
+    mesh = os.path.join(case, "system", "blockMeshDict")
+    nx, ny = 9, 50
+    t = foamcase.latest_time(case)
+    U = foamcase.read_internal_field(os.path.join(case, t, "U")).reshape(ny, nx, 3)
+    p_ = foamcase.read_internal_field(os.path.join(case, t, "p"))
+    eps = foamcase.read_internal_field(os.path.join(case, t, "gasFraction")).reshape(ny, nx)
+    W = foamcase.read_dict_scalar(mesh, "width")
+    depth = foamcase.read_dict_scalar(mesh, "depth")
+    outflow = foamcase.read_patch_field(os.path.join(case, t, "phi"), "outlet").sum()
+    inflow = U_SUPERFICIAL * W * depth
+    print("outlet flux %.9e m3/s, superficial inflow U W depth = %.9e m3/s, top-row eps_g %.6f"
+          % (outflow, inflow, eps[-1].mean()))
+    if abs(eps[-1].mean() - 1) > 1e-12:
+        failures.append("particles reached the top row; the outlet check needs eps_g = 1 there")
+    if abs(outflow - inflow) > 1e-6 * inflow:
+        failures.append("outflow %.9e != inflow %.9e m3/s" % (outflow, inflow))
+    if eps.min() <= 0 or eps.max() > 1:
+        failures.append("gas fraction outside (0, 1]: [%g, %g]" % (eps.min(), eps.max()))
+    for name, a in (("U", U), ("p", p_), ("gasFraction", eps)):
+        if not np.all(np.isfinite(a)):
+            failures.append("non-finite values in " + name)
+    if failures:
+        print("FAILED: " + "; ".join(failures))
+        return 1
+    print("coupled run checks passed")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
