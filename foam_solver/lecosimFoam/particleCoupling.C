@@ -263,8 +263,7 @@ void Foam::particleCoupling::updateExchange
     exchangeImplicit.correctBoundaryConditions();
     exchangeExplicit.correctBoundaryConditions();
 
-    const std::vector<double>& F = exchange_->particleForce();
-    std::copy(F.begin(), F.end(), liggghts_->gasForce());
+    liggghts_->setGasForce(exchange_->particleForce().data());
     exchangeTime_ += seconds(t0);
 }
 

@@ -34,7 +34,6 @@ MpiOwner::~MpiOwner() {
 struct LiggghtsSession::Impl {
   LAMMPS_NS::LAMMPS *lmp = nullptr;
   LAMMPS_NS::FixCoupleGas *couple = nullptr;
-  bool ranOnce = false;
 };
 
 namespace {
@@ -61,11 +60,16 @@ LiggghtsSession::LiggghtsSession(const LiggghtsSessionOptions &options, MPI_Comm
   for (int i = 0; i < modify->nfix; ++i)
     if (options.couplingFixStyle == modify->fix[i]->style)
       impl_->couple = static_cast<LAMMPS_NS::FixCoupleGas *>(modify->fix[i]);
-  if (!impl_->couple)
+  if (!impl_->couple) {
+    delete impl_->lmp;
     throw std::runtime_error("LIGGGHTS input script '" + options.inputScript +
                              "' defines no 'fix ID group-ID " + options.couplingFixStyle +
                              "': the gas cannot act on the particles. Add the line "
                              "'fix gas all couple/gas' to the script.");
+  }
+  // Set LIGGGHTS up now (neighbour lists, forces, per-atom arrays of the fixes, which setup may
+  // reallocate and reset): the gas forces written afterwards then stay where they were written.
+  command("run 0 post no");
 }
 
 LiggghtsSession::~LiggghtsSession() { delete impl_->lmp; }
@@ -73,11 +77,8 @@ LiggghtsSession::~LiggghtsSession() { delete impl_->lmp; }
 void LiggghtsSession::command(const std::string &line) { impl_->lmp->input->one(line.c_str()); }
 
 void LiggghtsSession::run(long steps) {
-  // The first run sets LIGGGHTS up (neighbour lists, forces); later ones continue where the
-  // previous one stopped, as CFDEMcoupling does.
-  const std::string pre = impl_->ranOnce ? "pre no" : "pre yes";
-  command("run " + std::to_string(steps) + " " + pre + " post no");
-  impl_->ranOnce = true;
+  // Continues where the previous run stopped, without a new setup (as CFDEMcoupling does).
+  command("run " + std::to_string(steps) + " pre no post no");
 }
 
 double LiggghtsSession::timestep() const { return impl_->lmp->update->dt; }
@@ -113,9 +114,7 @@ coupler::ParticlesView LiggghtsSession::particles() const {
   return view;
 }
 
-double *LiggghtsSession::gasForce() {
-  return particleCount() ? impl_->couple->gas_force()[0] : nullptr;
-}
+void LiggghtsSession::setGasForce(const double *force) { impl_->couple->set_gas_force(force); }
 
 std::array<double, 2> LiggghtsSession::kineticEnergies() const {
   LAMMPS_NS::Atom *atom = impl_->lmp->atom;

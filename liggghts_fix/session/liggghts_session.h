@@ -59,9 +59,10 @@ class LiggghtsSession {
   // Positions, velocities, radii and densities of the local particles, viewed in place.
   // Valid until the next run() or command().
   coupler::ParticlesView particles() const;
-  // Force of the gas on each local particle [N] (3 per particle, on the sphere), written by the
-  // caller, added by fix couple/gas in every step of the next run().
-  double *gasForce();
+  // Sets the force of the gas on each local particle [N] (3 per particle, the force on the
+  // sphere, local order as in particles()); fix couple/gas adds it in every step of the next
+  // run(), its first half-kick included.
+  void setGasForce(const double *force);
 
   // Translational and rotational kinetic energy of the spheres [J] (Fig. 4 of the paper).
   std::array<double, 2> kineticEnergies() const;

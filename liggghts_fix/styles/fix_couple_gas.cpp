@@ -67,24 +67,38 @@ void FixCoupleGas::setup(int vflag)
    f/rmass, and in dimension 2 rmass may be the mass of a disk per unit depth (set density,
    particle templates). Scaling by rmass/m_sphere gives every integrator the sphere's
    acceleration F/m_sphere, whatever mass the script gave the atom. */
+double FixCoupleGas::mass_scale(int i) const
+{
+  if (domain->dimension != 2) return 1.0;
+  const double r = atom->radius[i];
+  return atom->rmass[i] / (atom->density[i] * 4.0 / 3.0 * M_PI * r * r * r);
+}
+
+void FixCoupleGas::set_gas_force(const double *force)
+{
+  double **f = atom->f;
+  int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+  for (int i = 0; i < nlocal; i++) {
+    const bool in_group = (mask[i] & groupbit) != 0;
+    const double scale = in_group ? mass_scale(i) : 0.0;
+    for (int k = 0; k < 3; k++) {
+      f[i][k] += scale * (force[3 * i + k] - gasforce[i][k]);
+      gasforce[i][k] = in_group ? force[3 * i + k] : 0.0;
+    }
+  }
+}
+
 void FixCoupleGas::post_force(int)
 {
   double **f = atom->f;
-  double *radius = atom->radius;
-  double *rmass = atom->rmass;
-  double *density = atom->density;
   int *mask = atom->mask;
   const int nlocal = atom->nlocal;
-  const bool planar = domain->dimension == 2;
 
   double sum[3] = {0.0, 0.0, 0.0};
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    double scale = 1.0;
-    if (planar) {
-      const double sphere_mass = density[i] * 4.0 / 3.0 * M_PI * radius[i] * radius[i] * radius[i];
-      scale = rmass[i] / sphere_mass;
-    }
+    const double scale = mass_scale(i);
     for (int k = 0; k < 3; k++) {
       f[i][k] += scale * gasforce[i][k];
       sum[k] += gasforce[i][k];

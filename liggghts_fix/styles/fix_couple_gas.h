@@ -42,13 +42,17 @@ class FixCoupleGas : public Fix {
   int pack_exchange(int, double *);
   int unpack_exchange(int, double *);
 
-  // The coupler's side: force of the gas on each local atom [N], the force on a SPHERE of the
-  // atom's radius (in dimension 2 too), rows in local atom order.
-  double **gas_force() { return gasforce; }
+  // The coupler's side: sets the force of the gas on each local atom [N] (3 per atom, local atom
+  // order), the force on a SPHERE of the atom's radius, in dimension 2 too. Also corrects the
+  // forces LIGGGHTS holds from the last step, so that the next step's first half-kick already
+  // sees the new gas force.
+  void set_gas_force(const double *force);
+  const double *gas_force() const { return gasforce ? gasforce[0] : NULL; }
 
  private:
   double **gasforce;
   double total[3];   // total gas force added in the last step [N], for thermo output
+  double mass_scale(int i) const;
 };
 
 }
