@@ -1,3 +1,3 @@
 openfoam_add_application(lecosimFoam
-  SOURCES lecosimFoam.C particleCoupling.C
+  SOURCES lecosimFoam.C particleCoupling.C bedMonitor.C
   LIBS    lecosim::liggghts lecosim::coupler)

@@ -126,5 +126,6 @@ Info<< "Superficial inlet velocity " << superficialVelocity << " m/s on patches 
 // LIGGGHTS in this process, and lecosim's coupler between it and the gas
 particleCoupling particles(mesh, rhoGas, muGas);
 particles.updateGasFraction(gasFraction);
+bedMonitor monitor(mesh, particles);
 gasFractionf = fvc::interpolate(gasFraction);
 alphaPhi = gasFractionf*phi;

@@ -22,6 +22,8 @@ Description
 #include "pimpleControl.H"
 #include "fixedValueFvPatchFields.H"
 #include "particleCoupling.H"
+#include "bedMonitor.H"
+#include "clockValue.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -53,6 +55,8 @@ int main(int argc, char *argv[])
         #include "gasFractionUpdate.H"
         particles.updateExchange(U, p, exchangeImplicit, exchangeExplicit);
 
+        const clockValue gasStart(true);
+
         // --- Pressure-velocity PIMPLE corrector loop
         while (pimple.loop())
         {
@@ -66,9 +70,11 @@ int main(int argc, char *argv[])
         }
 
         #include "gasContinuityErrs.H"
+        monitor.addGasTime(double(gasStart.elapsed()));
 
         // Particles over the same step, with the forces of this step (explicit, as the paper)
         particles.evolveParticles();
+        monitor.sample(p, gasFraction);
 
         runTime.write();
 

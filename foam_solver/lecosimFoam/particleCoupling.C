@@ -287,3 +287,16 @@ Foam::label Foam::particleCoupling::particleCount() const
 {
     return active_ ? label(liggghts_->particleCount()) : 0;
 }
+
+
+Foam::FixedList<Foam::scalar, 2> Foam::particleCoupling::kineticEnergies() const
+{
+    FixedList<scalar, 2> e(Zero);
+    if (active_)
+    {
+        const auto k = liggghts_->kineticEnergies();
+        e[0] = k[0];
+        e[1] = k[1];
+    }
+    return e;
+}

@@ -84,6 +84,12 @@ public:
 
     bool active() const { return active_; }
 
+    //- The settings (constant/couplingProperties)
+    const dictionary& dict() const { return dict_; }
+
+    //- Translational and rotational kinetic energy of the particles [J]
+    FixedList<scalar, 2> kineticEnergies() const;
+
     //- Particles -> grid: the gas fraction of the current particle positions
     void updateGasFraction(volScalarField& gasFraction);
 

@@ -1,14 +1,14 @@
 #!/usr/bin/env python3
-"""Plots of one wachem2001 run: pressure drop and pressure fluctuation at 45 mm (the paper's Fig. 6),
-translational and rotational energy of the particles (Fig. 4). Writes CASE/plots/*.png and
-CASE/plots/summary.txt. Runs at the end of cases/wachem2001/run and on its own over existing output:
+"""Plots of one wachem2001 run from postProcessing/lecosim/bed.csv: pressure drop and pressure
+fluctuation at 45 mm (the paper's Fig. 6), horizontally averaged gas fraction at 45 mm (Fig. 8),
+bed height (Fig. 9), translational and rotational energy of the particles (Fig. 4), and where the
+wall time goes. Writes CASE/plots/*.png and CASE/plots/summary.txt. Runs at the end of
+cases/wachem2001/run and on its own over existing output:
 
     /usr/bin/python3 cases/wachem2001/post/plot_run.py cases/wachem2001/runs/NAME [--transient 0.5]
 """
 import argparse
-import glob
 import os
-import re
 import sys
 
 import numpy as np
@@ -18,42 +18,14 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 
-def read_probes(case):
-    """Time and pressure per probe of the wallPressure function object, with probe heights."""
-    files = sorted(glob.glob(os.path.join(case, "postProcessing", "wallPressure", "*", "p")))
-    if not files:
-        raise SystemExit("plot_run.py: no postProcessing/wallPressure/*/p in %s (did the solver run?)" % case)
-    heights, rows = [], []
-    for f in files:  # one folder per (re)start time
-        for line in open(f):
-            m = re.match(r"#\s*Probe\s+\d+\s+\(([^)]*)\)", line)
-            if m and f == files[0]:
-                heights.append(float(m.group(1).split()[1]))
-            elif line.strip() and not line.startswith("#"):
-                rows.append([float(v) for v in line.split()])
-    data = np.array(rows)
-    return data[:, 0], data[:, 1:], np.array(heights)
-
-
-def read_energies(case):
-    """Step, translational and rotational kinetic energy from LIGGGHTS' thermo rows in log.liggghts."""
-    path = os.path.join(case, "log.liggghts")
+def read_bed_csv(case):
+    path = os.path.join(case, "postProcessing", "lecosim", "bed.csv")
     if not os.path.exists(path):
-        return None
-    header, rows = None, []
-    for line in open(path):
-        w = line.split()
-        if w[:1] == ["Step"]:
-            header = w
-        elif header and len(w) == len(header):
-            try:
-                rows.append([float(v) for v in w])
-            except ValueError:
-                pass
-    if not rows:
-        return None
-    data = np.unique(np.array(rows), axis=0)
-    return {name: data[:, i] for i, name in enumerate(header)}
+        raise SystemExit("plot_run.py: %s not found (did lecosimFoam run in %s?)" % (path, case))
+    data = np.genfromtxt(path, delimiter=",", names=True)
+    if data.size < 2:
+        raise SystemExit("plot_run.py: %s has fewer than two samples" % path)
+    return data
 
 
 def main():
@@ -65,50 +37,53 @@ def main():
     out = os.path.join(a.case, "plots")
     os.makedirs(out, exist_ok=True)
 
-    t, p, h = read_probes(a.case)
+    d = read_bed_csv(a.case)
+    t = d["time"]
     end = t[-1]
     transient = a.transient if a.transient is not None else min(0.5, 0.25 * end)
     keep = t >= transient
-    i5, i45, itop = int(np.argmin(abs(h - 0.005))), int(np.argmin(abs(h - 0.045))), int(np.argmax(h))
-    drop = p[:, i5] - p[:, itop]
+    p45 = d["p_45mm"]
     lines = ["run: %s" % os.path.abspath(a.case),
              "simulated time: %.3f s; start-up transient discarded: %.3f s" % (end, transient)]
     if keep.sum() > 1:
-        lines.append("time-averaged pressure drop (5 mm to top): %.1f Pa (std %.1f Pa); experiment 480 Pa"
-                     % (drop[keep].mean(), drop[keep].std()))
-        fluct = p[keep, i45] - p[keep, i45].mean()
-        lines.append("pressure fluctuation at 45 mm: std %.1f Pa" % fluct.std())
+        lines += [
+            "time-averaged pressure drop: %.1f Pa (std %.1f Pa); experiment 480 Pa" % (d["pressureDrop"][keep].mean(), d["pressureDrop"][keep].std()),
+            "pressure fluctuation at 45 mm: std %.1f Pa" % p45[keep].std(),
+            "bed height: mean %.4f m, std %.4f m; experiment at 0.9 m/s 0.120 +- 0.019 m" % (d["bedHeight"][keep].mean(), d["bedHeight"][keep].std()),
+            "gas fraction at 45 mm: mean %.3f" % d["gasFraction_45mm"][keep].mean(),
+        ]
+    wall = {k: d[k][keep if keep.sum() > 1 else slice(None)].mean() for k in ("wallGas", "wallParticles", "wallExchange")}
+    per_step = sum(wall.values())
+    lines.append("wall time per gas step: %.3f ms (gas %.3f, particles %.3f, exchange %.3f ms)"
+                 % (1e3 * per_step, 1e3 * wall["wallGas"], 1e3 * wall["wallParticles"], 1e3 * wall["wallExchange"]))
 
-    fig, ax = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
-    ax[0].plot(t, drop, lw=0.8)
+    fig, ax = plt.subplots(4, 1, figsize=(8, 10), sharex=True)
+    ax[0].plot(t, d["pressureDrop"], lw=0.8)
     ax[0].axhline(480, color="k", ls="--", lw=0.8, label="experiment 480 Pa")
-    ax[0].axvspan(0, transient, color="0.9", label="start-up (discarded)")
     ax[0].set_ylabel("pressure drop [Pa]")
-    ax[0].legend(loc="best", fontsize=8)
-    ax[1].plot(t, p[:, i45] - p[keep, i45].mean() if keep.any() else p[:, i45], lw=0.8)
+    ax[1].plot(t, p45 - (p45[keep].mean() if keep.any() else p45.mean()), lw=0.8)
     ax[1].set_ylabel("p(45 mm) - mean [Pa]")
-    ax[1].set_xlabel("time [s]")
-    fig.suptitle("wall pressure (Fig. 6 of van Wachem et al. 2001)")
+    ax[2].plot(t, d["gasFraction_45mm"], lw=0.8)
+    ax[2].set_ylabel("gas fraction at 45 mm")
+    ax[3].plot(t, d["bedHeight"], lw=0.8)
+    ax[3].set_ylabel("bed height [m]")
+    ax[3].set_xlabel("time [s]")
+    for x in ax:
+        x.axvspan(t[0], transient, color="0.92", lw=0)
+    ax[0].legend(loc="best", fontsize=8)
+    fig.suptitle("wachem2001 bed: Figs. 6, 8, 9 of van Wachem et al. (2001); grey: start-up, not averaged")
     fig.tight_layout()
-    fig.savefig(os.path.join(out, "pressure.png"), dpi=120)
+    fig.savefig(os.path.join(out, "bed.png"), dpi=110)
 
-    e = read_energies(a.case)
-    if e and "KinEng" in e:
-        dt = 1e-5
-        m = re.search(r"^\s*timestep\s+(\S+)", open(os.path.join(a.case, "in.liggghts")).read() +
-                      "".join(open(f).read() for f in glob.glob(os.path.join(a.case, "in.collisions.*"))), re.M)
-        if m:
-            dt = float(m.group(1))
-        fig, ax = plt.subplots(figsize=(8, 3.5))
-        ax.semilogy(e["Step"] * dt, np.maximum(e["KinEng"], 1e-30), label="translational")
-        if "c_rke" in e:
-            ax.semilogy(e["Step"] * dt, np.maximum(e["c_rke"], 1e-30), label="rotational")
-        ax.set_xlabel("time [s]")
-        ax.set_ylabel("energy [J]")
-        ax.legend()
-        ax.set_title("particle energies (Fig. 4)")
-        fig.tight_layout()
-        fig.savefig(os.path.join(out, "energy.png"), dpi=120)
+    fig, ax = plt.subplots(figsize=(8, 3.5))
+    ax.semilogy(t, np.maximum(d["kineticEnergy"], 1e-30), label="translational")
+    ax.semilogy(t, np.maximum(d["rotationalEnergy"], 1e-30), label="rotational")
+    ax.set_xlabel("time [s]")
+    ax.set_ylabel("energy [J]")
+    ax.legend()
+    ax.set_title("particle energies (Fig. 4)")
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "energy.png"), dpi=110)
 
     with open(os.path.join(out, "summary.txt"), "w") as f:
         f.write("\n".join(lines) + "\n")

@@ -1,0 +1,198 @@
+/*---------------------------------------------------------------------------*\
+  lecosim - see bedMonitor.H
+\*---------------------------------------------------------------------------*/
+
+#include "bedMonitor.H"
+#include "particleCoupling.H"
+
+#include <iomanip>
+#include <sstream>
+
+Foam::bedMonitor::bedMonitor
+(
+    const fvMesh& mesh,
+    const particleCoupling& particles
+)
+:
+    mesh_(mesh),
+    particles_(particles),
+    sampleInterval_(1e-3),
+    wallPressureHeights_({0.005, 0.045, 0.085, 0.225}),
+    voidageHeight_(0.045),
+    bedSurfaceSolidsFraction_(0.2625),
+    nx_(0),
+    ny_(0),
+    y0_(0),
+    dy_(0),
+    outletPatch_(mesh.boundaryMesh().findPatchID("outlet")),
+    stepsPerSample_(1),
+    stepsSinceSample_(0),
+    gasTime_(0),
+    particleTime0_(particles.particleTime()),
+    exchangeTime0_(particles.exchangeTime())
+{
+    const dictionary& dict = particles.dict().optionalSubDict("monitor");
+    sampleInterval_ = dict.getOrDefault<scalar>("sampleInterval", sampleInterval_);
+    wallPressureHeights_ =
+        dict.getOrDefault<scalarList>("wallPressureHeights", wallPressureHeights_);
+    voidageHeight_ = dict.getOrDefault<scalar>("voidageHeight", voidageHeight_);
+    bedSurfaceSolidsFraction_ =
+        dict.getOrDefault<scalar>("bedSurfaceSolidsFraction", bedSurfaceSolidsFraction_);
+    if (sampleInterval_ <= 0 || bedSurfaceSolidsFraction_ <= 0 || bedSurfaceSolidsFraction_ >= 1)
+    {
+        FatalIOErrorInFunction(particles.dict())
+            << "monitor: sampleInterval must be > 0 s (got " << sampleInterval_
+            << "), bedSurfaceSolidsFraction in (0, 1) (got "
+            << bedSurfaceSolidsFraction_ << ")" << exit(FatalIOError);
+    }
+
+    // Rows of the uniform mesh (cell = i + nx j): x-spacing from cell 0, rows along y
+    const boundBox& bb = mesh.bounds();
+    const boundBox cell0(mesh.points(), mesh.cellPoints()[0], false);
+    nx_ = label(std::lround(bb.span().x()/cell0.span().x()));
+    ny_ = mesh.nCells()/nx_;
+    y0_ = bb.min().y();
+    dy_ = bb.span().y()/ny_;
+    if (nx_*ny_ != mesh.nCells() || outletPatch_ < 0)
+    {
+        FatalErrorInFunction
+            << "bedMonitor needs a uniform Cartesian 2D mesh (cells x fastest)"
+            << " with a patch named outlet; got " << mesh.nCells()
+            << " cells for " << nx_ << " columns" << exit(FatalError);
+    }
+    forAll(wallPressureHeights_, k)
+    {
+        if (wallPressureHeights_[k] < y0_ || wallPressureHeights_[k] > bb.max().y())
+        {
+            FatalIOErrorInFunction(particles.dict())
+                << "monitor: wallPressureHeights entry " << wallPressureHeights_[k]
+                << " m lies outside the column [" << y0_ << ", " << bb.max().y()
+                << "] m" << exit(FatalIOError);
+        }
+    }
+
+    const scalar dt = mesh.time().deltaTValue();
+    stepsPerSample_ = max(label(1), label(std::lround(sampleInterval_/dt)));
+
+    const fileName dir = mesh.time().path()/"postProcessing"/"lecosim";
+    mkDir(dir);
+    const fileName file = dir/"bed.csv";
+    const bool append = isFile(file) && mesh.time().timeIndex() > 0;
+    std::ostringstream header;
+    header << "time";
+    forAll(wallPressureHeights_, k)
+    {
+        header << ",p_" << std::lround(1000*wallPressureHeights_[k]) << "mm";
+    }
+    header << ",pressureDrop,gasFraction_" << std::lround(1000*voidageHeight_) << "mm"
+           << ",bedHeight,kineticEnergy,rotationalEnergy,particles,clampedCells"
+           << ",wallGas,wallParticles,wallExchange";
+    csv_.reset(new OFstream(file, IOstream::ASCII, IOstream::currentVersion,
+                            IOstream::UNCOMPRESSED, append));
+    if (!append)
+    {
+        (*csv_) << header.str().c_str() << nl;
+    }
+    (*csv_).precision(10);
+    Info<< "bedMonitor: " << file << " every " << stepsPerSample_ << " steps ("
+        << stepsPerSample_*dt << " s)" << nl << endl;
+}
+
+
+Foam::scalar Foam::bedMonitor::atHeight
+(
+    const scalarField& f,
+    label i,
+    scalar y
+) const
+{
+    const scalar s = min(max((y - y0_)/dy_ - 0.5, scalar(0)), scalar(ny_ - 1));
+    const label j = min(label(s), ny_ - 2 < 0 ? 0 : ny_ - 2);
+    const scalar w = ny_ > 1 ? s - j : 0;
+    const scalar lo = f[i + nx_*j];
+    const scalar hi = ny_ > 1 ? f[i + nx_*(j + 1)] : lo;
+    return (1 - w)*lo + w*hi;
+}
+
+
+Foam::scalar Foam::bedMonitor::rowAverageAtHeight(const scalarField& f, scalar y) const
+{
+    scalar sum = 0;
+    for (label i = 0; i < nx_; ++i)
+    {
+        sum += atHeight(f, i, y);
+    }
+    return sum/nx_;
+}
+
+
+Foam::scalar Foam::bedMonitor::bedHeight(const scalarField& gasFraction) const
+{
+    auto rowSolids = [&](label j)
+    {
+        scalar sum = 0;
+        for (label i = 0; i < nx_; ++i)
+        {
+            sum += 1 - gasFraction[i + nx_*j];
+        }
+        return sum/nx_;
+    };
+    scalar above = rowSolids(ny_ - 1);
+    if (above >= bedSurfaceSolidsFraction_)
+    {
+        return y0_ + ny_*dy_;
+    }
+    for (label j = ny_ - 2; j >= 0; --j)
+    {
+        const scalar here = rowSolids(j);
+        if (here >= bedSurfaceSolidsFraction_)
+        {
+            // crossing between the centres of rows j and j+1
+            const scalar w = (here - bedSurfaceSolidsFraction_)/(here - above);
+            return y0_ + (j + 0.5 + w)*dy_;
+        }
+        above = here;
+    }
+    return y0_;
+}
+
+
+void Foam::bedMonitor::sample
+(
+    const volScalarField& p,
+    const volScalarField& gasFraction
+)
+{
+    if (++stepsSinceSample_ < stepsPerSample_)
+    {
+        return;
+    }
+    const scalar n = stepsSinceSample_;
+    stepsSinceSample_ = 0;
+
+    const scalarField& pc = p.primitiveField();
+    const scalarField& eps = gasFraction.primitiveField();
+    const scalar pOutlet = gAverage(p.boundaryField()[outletPatch_]);
+    const auto energies = particles_.kineticEnergies();
+
+    OFstream& os = (*csv_);
+    os << mesh_.time().value();
+    forAll(wallPressureHeights_, k)
+    {
+        os << ',' << atHeight(pc, 0, wallPressureHeights_[k]);
+    }
+    const scalar pLowest = atHeight(pc, 0, min(wallPressureHeights_));
+    os  << ',' << pLowest - pOutlet
+        << ',' << rowAverageAtHeight(eps, voidageHeight_)
+        << ',' << bedHeight(eps)
+        << ',' << energies[0] << ',' << energies[1]
+        << ',' << particles_.particleCount() << ',' << particles_.clampedCells()
+        << ',' << gasTime_/n
+        << ',' << (particles_.particleTime() - particleTime0_)/n
+        << ',' << (particles_.exchangeTime() - exchangeTime0_)/n << nl;
+    os.flush();
+
+    gasTime_ = 0;
+    particleTime0_ = particles_.particleTime();
+    exchangeTime0_ = particles_.exchangeTime();
+}
