@@ -86,7 +86,8 @@ Foam::particleCoupling::particleCoupling
 
     lecosim::coupler::ExchangeConfig config;
     config.dragLaw = dict_.getOrDefault<word>("dragLaw", config.dragLaw);
-    config.porosity = dict_.getOrDefault<word>("porosity", config.porosity);
+    // string, not word: "3D" (quoted in the dictionary) is a valid name
+    config.porosity = dict_.getOrDefault<string>("porosity", config.porosity);
     config.solidsAveraging =
         dict_.getOrDefault<word>("solidsAveraging", config.solidsAveraging);
     config.interpolation =
