@@ -65,7 +65,13 @@ Foam::particleCoupling::particleCoupling
             IOobject::NO_WRITE
         )
     ),
-    active_(dict_.getOrDefault<Switch>("particles", false)),
+    // Without the file the gas runs alone; with it, `particles` must say which it is.
+    active_
+    (
+        isFile(dict_.objectPath())
+      ? bool(dict_.get<Switch>("particles"))
+      : false
+    ),
     particleStepsPerGasStep_(0),
     particleTime_(0),
     exchangeTime_(0)
@@ -273,8 +279,22 @@ void Foam::particleCoupling::evolveParticles()
 {
     if (!active_) return;
     const auto t0 = wallClock::now();
+    const label before = particleCount();
     liggghts_->run(particleStepsPerGasStep_);
     particleTime_ += seconds(t0);
+
+    // No particle leaves silently: LIGGGHTS drops atoms that leave a non-periodic box face
+    // unless a wall stops them (or the script says thermo_modify lost error).
+    if (particleCount() < before)
+    {
+        FatalErrorInFunction
+            << before - particleCount() << " particle(s) left the LIGGGHTS box during the"
+            << " particle steps ending at t = " << mesh_.time().value() << " s ("
+            << before << " -> " << particleCount() << "). Close the box with walls"
+            << " (fix wall/gran, or the walls of fix hardsphere/louge) where the gas"
+            << " domain is closed, or make the direction periodic"
+            << exit(FatalError);
+    }
 }
 
 
