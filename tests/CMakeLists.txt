@@ -3,12 +3,22 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# lecosim_add_gtest(NAME SOURCES... LIBS libs... LABELS labels...)
+# lecosim_add_gtest(NAME SOURCES... LIBS libs... LABELS labels... [WORKING_DIRECTORY dir])
 function(lecosim_add_gtest name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "" "WORKING_DIRECTORY" "SOURCES;LIBS;LABELS" ${ARGN})
+  if(NOT ARG_WORKING_DIRECTORY)
+    set(ARG_WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  endif()
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main)
-  gtest_discover_tests(${name} PROPERTIES LABELS "${ARG_LABELS}" DISCOVERY_TIMEOUT 60)
+  # gtest_discover_tests(PROPERTIES LABELS a;b) keeps only the first label (CMake 3.25 flattens the
+  # list), so the labels are set by a file ctest includes after the discovered tests.
+  gtest_discover_tests(${name} TEST_LIST ${name}_TESTS DISCOVERY_TIMEOUT 60
+                       WORKING_DIRECTORY ${ARG_WORKING_DIRECTORY})
+  set(_labels_file ${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake)
+  file(WRITE ${_labels_file}
+       "if(${name}_TESTS)\n  set_tests_properties(\${${name}_TESTS} PROPERTIES LABELS \"${ARG_LABELS}\")\nendif()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${_labels_file})
 endfunction()
 
 # Debian's python with numpy/scipy/matplotlib (the first python3 on PATH may be another one)

@@ -4,6 +4,7 @@
 
 #include "bedMonitor.H"
 #include "particleCoupling.H"
+#include "IFstream.H"
 
 #include <iomanip>
 #include <sstream>
@@ -87,12 +88,24 @@ Foam::bedMonitor::bedMonitor
     header << ",pressureDrop,gasFraction_" << std::lround(1000*voidageHeight_) << "mm"
            << ",bedHeight,kineticEnergy,rotationalEnergy,particles,clampedCells"
            << ",wallGas,wallParticles,wallExchange";
-    csv_.reset(new OFstream(file, IOstream::ASCII, IOstream::currentVersion,
-                            IOstream::UNCOMPRESSED, append));
-    if (!append)
+    // A continued run keeps the rows up to its start time and replaces the rest
+    std::string kept = header.str() + "\n";
+    if (append)
     {
-        (*csv_) << header.str().c_str() << nl;
+        IFstream previous(file);
+        string line;
+        previous.getLine(line);
+        const scalar start = mesh.time().value() + 0.5*dt;
+        while (previous.good() && previous.getLine(line) && !line.empty())
+        {
+            if (readScalar(line.substr(0, line.find(','))) < start)
+            {
+                kept += line + "\n";
+            }
+        }
     }
+    csv_.reset(new OFstream(file));
+    (*csv_) << kept.c_str();
     (*csv_).precision(10);
     Info<< "bedMonitor: " << file << " every " << stepsPerSample_ << " steps ("
         << stepsPerSample_*dt << " s)" << nl << endl;

@@ -125,7 +125,23 @@ Info<< "Superficial inlet velocity " << superficialVelocity << " m/s on patches 
 
 // LIGGGHTS in this process, and lecosim's coupler between it and the gas
 particleCoupling particles(mesh, rhoGas, muGas);
-particles.updateGasFraction(gasFraction);
+// A continued run reads the gas fraction of its start time (the one its ddt needs as the old
+// value); a new run takes it from the initial particles.
+if (gasFraction.headerOk())
+{
+    Info<< "Gas fraction read from " << gasFraction.objectPath() << nl << endl;
+}
+else
+{
+    particles.updateGasFraction(gasFraction);
+}
+// Register the old-time fields now: OpenFOAM keeps an old value only once it has been asked
+// for, and the first step must see the start time's fields as old (not this step's gas
+// fraction and inlet velocity), or a continued run would differ from an uninterrupted one.
+gasFraction.oldTime();
+U.oldTime();
+phi.oldTime();
+
 bedMonitor monitor(mesh, particles);
 gasFractionf = fvc::interpolate(gasFraction);
 alphaPhi = gasFractionf*phi;

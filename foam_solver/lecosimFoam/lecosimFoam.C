@@ -77,6 +77,7 @@ int main(int argc, char *argv[])
         monitor.sample(p, gasFraction);
 
         runTime.write();
+        particles.write();
 
         runTime.printExecutionTime(Info);
     }

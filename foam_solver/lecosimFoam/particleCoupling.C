@@ -134,6 +134,21 @@ Foam::particleCoupling::particleCoupling
     lecosim::LiggghtsSessionOptions options;
     options.inputScript = script;
     options.logFile = mesh.time().path()/"log.liggghts";
+    const fileName restartFile = mesh.time().timePath()/"liggghts.restart";
+    const bool restart = mesh.time().value() > 0 && isFile(restartFile);
+    options.variables = {{"restart", restart ? "1" : "0"},
+                         {"restartFile", restart ? restartFile : fileName("none")}};
+    if (restart)
+    {
+        Info<< "Particles continue from " << restartFile << nl;
+    }
+    else if (mesh.time().value() > 0)
+    {
+        WarningInFunction
+            << "the run starts at t = " << mesh.time().value() << " s but "
+            << restartFile << " does not exist: LIGGGHTS starts from its script's"
+            << " initial particles" << nl << endl;
+    }
     try
     {
         liggghts_.reset(new lecosim::LiggghtsSession(options, MPI_COMM_WORLD));
@@ -294,6 +309,15 @@ void Foam::particleCoupling::evolveParticles()
             << " (fix wall/gran, or the walls of fix hardsphere/louge) where the gas"
             << " domain is closed, or make the direction periodic"
             << exit(FatalError);
+    }
+}
+
+
+void Foam::particleCoupling::write() const
+{
+    if (active_ && mesh_.time().writeTime())
+    {
+        liggghts_->writeRestart(mesh_.time().timePath()/"liggghts.restart");
     }
 }
 

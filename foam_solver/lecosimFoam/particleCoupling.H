@@ -22,6 +22,12 @@ Description
         nu               0.89;          // strategy B
         shearForce       off;
 
+    Restart: at every write time the particles go to <time>/liggghts.restart.
+    A run that starts from such a time defines the LIGGGHTS variables
+    restart = 1 and restartFile = <that file> (otherwise restart = 0), so the
+    script can say
+        if "${restart} == 1" then "read_restart ${restartFile}" else "read_data bed.data"
+
 SourceFiles
     particleCoupling.C
 
@@ -105,6 +111,10 @@ public:
 
     //- Advance the particles over one gas step with the forces last set
     void evolveParticles();
+
+    //- At OpenFOAM's write times: the LIGGGHTS restart file <time>/liggghts.restart,
+    //  from which a run started at that time continues
+    void write() const;
 
     //- Cells whose gas fraction was clamped in the last update
     label clampedCells() const;

@@ -47,6 +47,11 @@ std::vector<char *> argv(std::vector<std::string> &words) {
 LiggghtsSession::LiggghtsSession(const LiggghtsSessionOptions &options, MPI_Comm comm)
     : impl_(std::make_unique<Impl>()) {
   std::vector<std::string> words{"liggghts", "-log", options.logFile};
+  for (const auto &[name, value] : options.variables) {
+    words.emplace_back("-var");
+    words.emplace_back(name);
+    words.emplace_back(value);
+  }
   if (!options.echoScreen) {
     words.emplace_back("-screen");
     words.emplace_back("none");
@@ -80,6 +85,8 @@ void LiggghtsSession::run(long steps) {
   // Continues where the previous run stopped, without a new setup (as CFDEMcoupling does).
   command("run " + std::to_string(steps) + " pre no post no");
 }
+
+void LiggghtsSession::writeRestart(const std::string &path) { command("write_restart " + path); }
 
 double LiggghtsSession::timestep() const { return impl_->lmp->update->dt; }
 long LiggghtsSession::stepCount() const { return static_cast<long>(impl_->lmp->update->ntimestep); }

@@ -7,6 +7,8 @@
 #include <array>
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "lecosim/coupler/exchange.hpp"
 
@@ -31,6 +33,8 @@ struct LiggghtsSessionOptions {
   std::string logFile = "log.liggghts";  // LIGGGHTS' -log
   bool echoScreen = false;               // LIGGGHTS' screen output to stdout (else only to logFile)
   std::string couplingFixStyle = "couple/gas";
+  // Index-style variables defined before the script is read (LIGGGHTS' -var name value).
+  std::vector<std::pair<std::string, std::string>> variables;
 };
 
 class LiggghtsSession {
@@ -47,6 +51,8 @@ class LiggghtsSession {
   void command(const std::string &line);
   // Advances the particles by `steps` LIGGGHTS steps with the gas forces last set.
   void run(long steps);
+  // Writes a LIGGGHTS restart file (positions, velocities, spins, contact histories).
+  void writeRestart(const std::string &path);
 
   double timestep() const;       // LIGGGHTS' dt [s]
   long stepCount() const;        // LIGGGHTS' current step
