@@ -1,0 +1,198 @@
+// lecosim::coupler - one gas-particle exchange on a uniform grid (sections 2.1, 2.3, 3, 4).
+//
+// Per coupling step the hosts call, with the particles' arrays (no copies):
+//   1. computeGasFraction(particles)      particles -> grid: solidsFraction2D, gasFraction
+//   2. (the gas solver solves eqs. 21-22 with gasFraction and the sources of the last step 2)
+//   3. computeForces(particles, gas)      grid -> particles: particleForce; particles -> grid:
+//                                          implicitCoefficient, explicitSource
+// exchange() does 1 and 3 in one call.
+//
+// SIGN CONVENTIONS AND UNITS
+//   particleForce (3 per particle) [N]: the force of the gas ON particle i, eq. (1) without
+//   gravity:
+//       F_i = K_i (u_g(x_i) - v_i) - V_i gradP(x_i) [+ V_i div(tau)(x_i) if shearForce]
+//     with K_i = V_i beta_i / eps_s,i [kg/s] (particleDragCoefficient) and V_i = pi d_i^3 / 6 (the
+//     SPHERE volume, in 2D too); u_g, gradP, div(tau), eps_g interpolated to x_i with the
+//     interpolation weights w_ic (sum_c w_ic = 1).
+//   momentum source of the gas, per unit cell volume [N/m^3], to be ADDED to the right-hand side
+//   of the gas momentum equation (22):
+//       S_c = explicitSource_c - implicitCoefficient_c * U_c
+//       implicitCoefficient_c = sum_i w_ic K_i / V_c                       [kg m^-3 s^-1], >= 0
+//       explicitSource_c      = sum_i w_ic K_i v_i / V_c                   [N/m^3]
+//     i.e. the last term of eq. (22), -sum_i V_i beta_i (v_g - v_i) / eps_s,i, distributed with
+//     the same weights w_ic that interpolated u_g. OpenFOAM: UEqn(...) == explicitSource
+//     - fvm::Sp(implicitCoefficient, U). Summed over the cells at the U the forces were computed
+//     with, sum_c V_c S_c = -sum_i K_i (u_g(x_i) - v_i): exactly minus the drag the particles
+//     receive (to round-off). The pressure-gradient and shear forces are not in S_c: eq. (22)
+//     already carries -eps_g gradP and eps_g div(tau), which with the particles' -V_i gradP splits
+//     the mixture's -gradP between the phases.
+//   V_c = dx dy dz (in 2D dz is the gas grid's depth).
+//   gasFraction (1 per cell) [-]: eps_g the gas sees, translated by the porosity strategy and
+//     clamped to [minGasFraction, maxGasFraction]. solidsFraction2D (1 per cell) [-]: the solids
+//     as counted, disc-area fraction sum_i w_ic pi d_i^2/4 / (dx dy) on 2D grids (= 1 - eps_2D of
+//     eqs. 17-19), sphere-volume fraction sum_i w_ic V_i / V_c on 3D grids.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "lecosim/coupler/averaging.hpp"
+#include "lecosim/coupler/drag.hpp"
+#include "lecosim/coupler/geometry.hpp"
+#include "lecosim/coupler/grid.hpp"
+#include "lecosim/coupler/porosity.hpp"
+#include "lecosim/coupler/span.hpp"
+
+namespace lecosim::coupler {
+
+/// Every parameter of an exchange; SI units; validate() checks them all (names as keywords).
+struct ExchangeConfig {
+  std::string dragLaw = "WenYu";  ///< dragLaws(): "WenYu" (eqs. 4-6), "Gidaspow"
+  std::string porosity = "A";     ///< porosityStrategies(): "A","B","C","XuYu","3D"
+  std::string solidsAveraging = "centreCounting";  ///< averagingSchemes(), for solidsFraction2D
+  std::string interpolation = "areaWeighted";      ///< averagingSchemes(), gas -> particle and back
+  PorosityParameters porosityParameters;           ///< nu (B), depth (XuYu)
+  double gasDensity = 1.28;                        ///< rho_g [kg/m^3], (0, inf); Table 1
+  double gasViscosity = 1.7e-5;                    ///< mu_g [Pa s], (0, inf); Table 1
+  /// Lower clamp of eps_g [-], (0, maxGasFraction). Default 1 - pi/(3 sqrt 2) = 0.2595, the FCC
+  /// packing, the densest of spheres: eq. (17) maps the ideal 2D packing exactly onto it, so only
+  /// counting artefacts (a crowded cell, centre counting at a cell face) fall below it.
+  double minGasFraction = 1.0 - fccPackingFraction;
+  double maxGasFraction = 1.0;  ///< upper clamp of eps_g [-], (minGasFraction, 1]
+  bool shearForce = false;      ///< add V_p div(tau) of eq. (1) (negligible, section 2.1)
+
+  void validate() const;
+  /// One line per parameter: keyword, value, unit, valid range, default, meaning (to echo at
+  /// start-up).
+  std::string describe() const;
+};
+
+/// The models an exchange uses; fromConfig() selects them by name from the built-in registries.
+/// Build one by hand to use models of your own (config's names then only label messages).
+struct ExchangeModels {
+  std::unique_ptr<const DragLaw> drag;
+  std::unique_ptr<const PorosityStrategy> porosity;
+  std::unique_ptr<const AveragingScheme> solidsAveraging;
+  std::unique_ptr<const AveragingScheme> interpolation;
+
+  static ExchangeModels fromConfig(const ExchangeConfig& config);
+};
+
+/// The particles, as flat arrays owned by the caller (LIGGGHTS' x[0], v[0], radius, density).
+struct ParticlesView {
+  Span<const double> position;  ///< [m], 3 per particle: x0 y0 z0 x1 ...; must lie in the grid
+  Span<const double> velocity;  ///< [m/s], 3 per particle
+  Span<const double> diameter;  ///< [m], 1 per particle, in (0, smallest cell spacing] ...
+  Span<const double> radius;    ///< ... or radii instead [m] (exactly one of the two is given)
+  Span<const double> density;   ///< [kg/m^3], optional; only for dragRelaxationTime()
+
+  std::size_t count() const { return position.size() / 3; }
+};
+
+/// The gas fields at the cell centres, 3 per cell in cell order, as the gas solver holds them.
+struct GasFieldsView {
+  Span<const double> velocity;          ///< u_g [m/s]
+  Span<const double> pressureGradient;  ///< grad P [Pa/m]
+  Span<const double> stressDivergence;  ///< div(tau) [N/m^3]; needed only with shearForce
+};
+
+class Exchange {
+ public:
+  /// Throws InputError for a bad parameter, an unknown model name or a strategy that needs a 2D
+  /// grid on a 3D one.
+  Exchange(UniformGrid grid, ExchangeConfig config);
+  Exchange(UniformGrid grid, ExchangeConfig config, ExchangeModels models);
+
+  /// Step 1: averages the particles onto the grid; sets solidsFraction2D, gasFraction,
+  /// clampedCellCount. Throws InputError for a particle outside the grid or a bad diameter.
+  void computeGasFraction(const ParticlesView& particles);
+
+  /// Step 3: forces on the particles and the gas momentum source, with the gasFraction of step 1
+  /// (for the same particles). Throws InputError for wrong array sizes, non-finite gas fields, or a
+  /// particle whose force is not finite (naming it).
+  void computeForces(const ParticlesView& particles, const GasFieldsView& gas);
+
+  /// Steps 1 and 3.
+  void exchange(const ParticlesView& particles, const GasFieldsView& gas) {
+    computeGasFraction(particles);
+    computeForces(particles, gas);
+  }
+
+  const UniformGrid& grid() const { return grid_; }
+  const ExchangeConfig& config() const { return config_; }
+  const ExchangeModels& models() const { return models_; }
+
+  const std::vector<double>& solidsFraction2D() const { return solidsFraction2D_; }  ///< per cell
+  const std::vector<double>& gasFraction() const { return gasFraction_; }            ///< per cell
+  /// Cells whose translated gas fraction left [minGasFraction, maxGasFraction] in step 1.
+  std::size_t clampedCellCount() const { return clampedCellCount_; }
+
+  const std::vector<double>& particleForce() const { return particleForce_; }  ///< 3 per particle
+  const std::vector<double>& particleDragCoefficient() const { return dragCoefficient_; }  ///< K_i
+  const std::vector<double>& implicitCoefficient() const {
+    return implicitCoefficient_;
+  }                                                                              ///< /cell
+  const std::vector<double>& explicitSource() const { return explicitSource_; }  ///< 3 per cell
+  /// min_i rho_i V_i / K_i [s], the gas-particle time-scale that bounds an explicit coupling step
+  /// (section 4); infinite without densities or particles.
+  double dragRelaxationTime() const { return dragRelaxationTime_; }
+
+  /// sum_c V_c (explicitSource_c - implicitCoefficient_c U_c) [N]: the momentum per second the
+  /// gas at velocity U (3 per cell) receives.
+  Eigen::Vector3d totalMomentumSource(Span<const double> gasVelocity) const;
+
+ private:
+  std::size_t checkParticles(const ParticlesView& particles) const;
+  double checkedDiameter(const ParticlesView& particles, std::size_t i) const;
+
+  UniformGrid grid_;
+  ExchangeConfig config_;
+  ExchangeModels models_;
+  double maxDiameter_;  // smallest in-plane (2D) or any (3D) cell spacing
+
+  // per cell
+  std::vector<double> solidsFraction2D_;
+  std::vector<double> gasFraction_;
+  std::vector<double> implicitCoefficient_;
+  std::vector<double> explicitSource_;
+  // working copies, packed per cell so that a stencil cell is one cache line read and one written
+  struct alignas(64) CellState {
+    double gasVelocity[3];
+    double pressureGradient[3];
+    double gasFraction;
+  };
+  struct alignas(32) CellSource {
+    double dragCoefficient = 0.0;          // sum_i w_ic K_i
+    double momentum[3] = {0.0, 0.0, 0.0};  // sum_i w_ic K_i v_i
+  };
+  struct alignas(16) SolidsSum {
+    double area = 0.0;    // sum_i w_ic pi d_i^2 / 4 [m^2]
+    double volume = 0.0;  // sum_i w_ic V_i [m^3]
+  };
+  std::vector<SolidsSum> cellSolids_;
+  std::vector<CellState> cellState_;
+  std::vector<CellSource> cellSource_;
+  // per batch of particles in computeForces (fixed size, about 16 kB, not per particle)
+  struct Batch {
+    static constexpr std::size_t size = 64;
+    std::array<Stencil, size> stencil;
+    std::array<Eigen::Vector3d, size> slip;        // u_g(x_i) - v_i
+    std::array<Eigen::Vector3d, size> otherForce;  // - V_i grad P (+ V_i div tau)
+    std::array<DragInput, size> drag;
+  };
+  std::unique_ptr<Batch> batch_;
+  std::size_t clampedCellCount_ = 0;
+  static constexpr std::size_t notCounted = std::size_t(-1);
+  std::size_t countedParticles_ = notCounted;  // particles of the last step 1
+  // per particle
+  std::vector<double> particleForce_;
+  std::vector<double> dragCoefficient_;
+  double dragRelaxationTime_ = infinity;
+};
+
+}  // namespace lecosim::coupler

@@ -1,0 +1,9 @@
+# Unit tests of coupler/: formulas against independently evaluated expressions, conservation,
+# analytic fields; bad_input/ holds the inputs that must be refused with a clear message,
+# allocation/ checks that an exchange allocates nothing per call.
+lecosim_add_gtest(coupler_unit_tests
+  SOURCES test_formulas.cpp test_grid.cpp test_averaging.cpp test_exchange.cpp
+  LIBS lecosim::coupler
+  LABELS unit)
+add_subdirectory(bad_input)
+add_subdirectory(allocation)
