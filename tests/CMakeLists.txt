@@ -28,6 +28,22 @@ if(NOT LECOSIM_PYTHON)
 endif()
 set(LECOSIM_TEST_PYLIB ${CMAKE_CURRENT_SOURCE_DIR}/integration/pylib)
 
+# lecosim_add_python_test(NAME SCRIPT script.py ARGS args... LABELS labels... [NEEDS target]
+#                         [TIMEOUT s]): a check script under Debian's python, run when NEEDS is built.
+# The scripts find the build (for cases/*/run) through LECOSIM_BUILD.
+function(lecosim_add_python_test name)
+  cmake_parse_arguments(ARG "" "SCRIPT;NEEDS;TIMEOUT" "ARGS;LABELS" ${ARGN})
+  if(ARG_NEEDS AND NOT TARGET ${ARG_NEEDS})
+    return()
+  endif()
+  if(NOT ARG_TIMEOUT)
+    set(ARG_TIMEOUT 600)
+  endif()
+  add_test(NAME ${name} COMMAND ${LECOSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/${ARG_SCRIPT} ${ARG_ARGS})
+  set_tests_properties(${name} PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT}
+                       ENVIRONMENT "LECOSIM_BUILD=${CMAKE_BINARY_DIR}")
+endfunction()
+
 file(GLOB _groups LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/* ${CMAKE_CURRENT_SOURCE_DIR}/integration/*)
 list(SORT _groups)
 foreach(g ${_groups})

@@ -1,8 +1,4 @@
-if(TARGET lecosimFoam)
-  add_test(NAME coupled_bed_smallest_run
-    COMMAND ${LECOSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_coupled.py
-            ${PROJECT_SOURCE_DIR}/cases/wachem2001/run ${CMAKE_CURRENT_BINARY_DIR})
-  set_tests_properties(coupled_bed_smallest_run PROPERTIES
-    LABELS "integration;foam_solver;cases" TIMEOUT 600
-    ENVIRONMENT "LECOSIM_BUILD=${CMAKE_BINARY_DIR}")
-endif()
+lecosim_add_python_test(coupled_bed_smallest_run NEEDS lecosimFoam
+  SCRIPT check_coupled.py
+  ARGS   ${PROJECT_SOURCE_DIR}/cases/wachem2001/run ${CMAKE_CURRENT_BINARY_DIR}
+  LABELS integration foam_solver cases)

@@ -70,11 +70,7 @@ def main():
     for name, a in (("U", U), ("p", p_), ("gasFraction", eps)):
         if not np.all(np.isfinite(a)):
             failures.append("non-finite values in " + name)
-    if failures:
-        print("FAILED: " + "; ".join(failures))
-        return 1
-    print("coupled run checks passed")
-    return 0
+    return foamcase.finish(failures, "coupled run checks passed")
 
 
 if __name__ == "__main__":

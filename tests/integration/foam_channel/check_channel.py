@@ -73,11 +73,7 @@ def main():
 
     if not np.all(np.isfinite(U)) or not np.all(np.isfinite(p)):
         failures.append("non-finite values in U or p")
-    if failures:
-        print("FAILED: " + ", ".join(failures))
-        return 1
-    print("plane-Poiseuille checks passed")
-    return 0
+    return foamcase.finish(failures, "plane-Poiseuille checks passed")
 
 
 if __name__ == "__main__":

@@ -118,11 +118,7 @@ def main():
     for U in (0.1, 0.7):
         print("3D bed, eps_g %.4f, U %.1f m/s: Wen-Yu / Ergun pressure gradient = %.3f"
               % (eps3d, U, expected_gradient("WenYu", "3D", U) / ergun_gradient(eps3d, U)))
-    if failures:
-        print("FAILED: " + ", ".join(failures))
-        return 1
-    print("packed-bed pressure gradients agree with the drag laws within 1 %")
-    return 0
+    return foamcase.finish(failures, "packed-bed pressure gradients agree with the drag laws within 1 %")
 
 
 if __name__ == "__main__":

@@ -73,3 +73,12 @@ def run(cmd, cwd, log):
     if rc != 0:
         tail = open(os.path.join(cwd, log)).read()[-3000:]
         raise RuntimeError("%s failed with exit code %d; end of %s:\n%s" % (" ".join(cmd), rc, log, tail))
+
+
+def finish(failures, success):
+    """Exit code of a check script: prints the failures, or the success message when there are none."""
+    if failures:
+        print("FAILED: " + "; ".join(failures))
+        return 1
+    print(success)
+    return 0

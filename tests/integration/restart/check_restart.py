@@ -20,6 +20,9 @@ import sys
 
 import numpy as np
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "pylib"))
+import foamcase  # noqa: E402
+
 T = 0.04
 
 
@@ -65,11 +68,7 @@ def main():
     print("at T: kinetic energy differs by %.2e (relative), the drift of a chaotic bed" % d_end)
     if not d_first < 1e-3:
         failures.append("the first sample after the restart differs by %.2e" % d_first)
-    if failures:
-        print("FAILED: " + "; ".join(failures))
-        return 1
-    print("run continued from its restart state")
-    return 0
+    return foamcase.finish(failures, "run continued from its restart state")
 
 
 if __name__ == "__main__":
