@@ -91,13 +91,15 @@ Foam::particleCoupling::particleCoupling
     }
 
     lecosim::coupler::ExchangeConfig config;
-    config.dragLaw = dict_.getOrDefault<word>("dragLaw", config.dragLaw);
-    // string, not word: "3D" (quoted in the dictionary) is a valid name
-    config.porosity = dict_.getOrDefault<string>("porosity", config.porosity);
-    config.solidsAveraging =
-        dict_.getOrDefault<word>("solidsAveraging", config.solidsAveraging);
-    config.interpolation =
-        dict_.getOrDefault<word>("interpolation", config.interpolation);
+    // Model names: a word (A) or a quoted string ("3D", which is no word)
+    auto modelName = [this](const word& key, const std::string& fallback)
+    {
+        return std::string(dict_.getOrDefault<keyType>(key, keyType(word(fallback, false))));
+    };
+    config.dragLaw = modelName("dragLaw", config.dragLaw);
+    config.porosity = modelName("porosity", config.porosity);
+    config.solidsAveraging = modelName("solidsAveraging", config.solidsAveraging);
+    config.interpolation = modelName("interpolation", config.interpolation);
     config.porosityParameters.nu =
         dict_.getOrDefault<scalar>("nu", config.porosityParameters.nu);
     config.porosityParameters.depth =
