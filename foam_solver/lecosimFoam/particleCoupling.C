@@ -200,6 +200,17 @@ void Foam::particleCoupling::checkMeshAndBox() const
     try
     {
         grid.checkCellCentres(centres);
+    }
+    catch (const std::exception& e)
+    {
+        FatalErrorInFunction
+            << "the mesh is not a uniform Cartesian grid the coupler supports: "
+            << e.what() << nl
+            << "    (a single blockMesh hex block with simpleGrading (1 1 1))"
+            << exit(FatalError);
+    }
+    try
+    {
         grid.checkDomain({lo[0], lo[1], lo[2]}, {hi[0], hi[1], hi[2]});
     }
     catch (const std::exception& e)

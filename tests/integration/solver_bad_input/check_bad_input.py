@@ -1,0 +1,74 @@
+#!/usr/bin/env python3
+"""lecosimFoam refuses a bad case with a message that names what is wrong and what would be valid.
+
+Each case below is the packed-bed case with one thing broken; the solver must exit non-zero and
+print a line matching the expected pattern (never a crash or a stack trace without a reason).
+
+usage: check_bad_input.py SOLVER PACKED_BED_TEMPLATE WORKDIR
+"""
+import os
+import re
+import shutil
+import subprocess
+import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "pylib"))
+import foamcase  # noqa: E402
+
+SUBSTITUTE = {"@U@": "0.3", "@DRAG@": "WenYu", "@STRATEGY@": "A"}
+
+# name, file to edit, (old, new) replacement, pattern the output must contain
+CASES = [
+    ("unknown porosity strategy", "constant/couplingProperties", ('porosity         "A";', 'porosity         "Z";'),
+     r"porosity.*Z.*3D, A, B, C, XuYu"),
+    ("unknown drag law", "constant/couplingProperties", ("dragLaw          WenYu;", "dragLaw          Stokes;"),
+     r"Stokes.*Gidaspow, WenYu"),
+    ("no particles keyword", "constant/couplingProperties", ("particles        on;", ""),
+     r"Entry 'particles' not found in dictionary .*couplingProperties"),
+    ("LIGGGHTS box wider than the mesh", "in.liggghts", ("region       box block 0 0.09 0 0.5", "region       box block 0 0.1 0 0.5"),
+     r"mesh and LIGGGHTS box do not match"),
+    ("gas step not a multiple of the particle step", "system/controlDict", ("deltaT          1e-4;", "deltaT          1.5e-4;"),
+     r"whole multiple of the\s+LIGGGHTS timestep"),
+    ("kinematic pressure", "0/p", ("dimensions      [1 -1 -2 0 0 0 0];", "dimensions      [0 2 -2 0 0 0 0];"),
+     r"field p must be the pressure in Pa"),
+    ("missing LIGGGHTS script", "constant/couplingProperties", ('liggghtsScript   "in.liggghts";', 'liggghtsScript   "in.nothere";'),
+     r"liggghtsScript .*in.nothere.* does not exist"),
+    ("non-uniform mesh", "system/blockMeshDict", ("simpleGrading (1 1 1)", "simpleGrading (1 2 1)"),
+     r"the mesh is not a uniform Cartesian grid the coupler supports"),
+]
+
+
+def main():
+    solver, template, work = sys.argv[1:4]
+    failures = []
+    for name, path, (old, new), pattern in CASES:
+        case = os.path.join(work, re.sub(r"\W+", "_", name))
+        shutil.rmtree(case, ignore_errors=True)
+        shutil.copytree(template, case)
+        for root, _, files in os.walk(case):
+            for f in files:
+                p = os.path.join(root, f)
+                text = open(p).read()
+                for k, v in SUBSTITUTE.items():
+                    text = text.replace(k, v)
+                open(p, "w").write(text)
+        p = os.path.join(case, path)
+        text = open(p).read()
+        if old not in text:
+            raise SystemExit("test setup: '%s' not found in %s" % (old, p))
+        open(p, "w").write(text.replace(old, new))
+        foamcase.run(["blockMesh"], case, "log.blockMesh")
+        r = subprocess.run([solver], cwd=case, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                           universal_newlines=True, env=foamcase.openfoam_env())
+        out = r.stdout
+        ok = r.returncode != 0 and re.search(pattern, out, re.S) is not None
+        msg = [l.strip() for l in out.splitlines() if l.strip()]
+        why = next((l for l in msg if re.search(pattern, l)), msg[-1] if msg else "")
+        print("%-4s %-46s exit %d: %s" % ("ok" if ok else "FAIL", name, r.returncode, why[:150]))
+        if not ok:
+            failures.append(name)
+    return foamcase.finish(failures, "every bad case was refused with its reason")
+
+
+if __name__ == "__main__":
+    sys.exit(main())
