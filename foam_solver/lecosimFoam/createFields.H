@@ -103,6 +103,13 @@ const labelList superficialInlets
 (
     mesh.boundaryMesh().patchSet(superficialInletNames).sortedToc()
 );
+if (superficialInletNames.size() && superficialInlets.empty())
+{
+    FatalIOErrorInFunction(transportProperties)
+        << "superficialInlets " << superficialInletNames
+        << " matches no patch; the patches are " << mesh.boundaryMesh().names()
+        << exit(FatalIOError);
+}
 const vector superficialVelocity
 (
     superficialInlets.empty()

@@ -33,6 +33,8 @@ CASES = [
      r"field p must be the pressure in Pa"),
     ("missing LIGGGHTS script", "constant/couplingProperties", ('liggghtsScript   "in.liggghts";', 'liggghtsScript   "in.nothere";'),
      r"liggghtsScript .*in.nothere.* does not exist"),
+    ("inlet patch misspelt", "constant/transportProperties", ("superficialInlets   (inlet);", "superficialInlets   (inlte);"),
+     r"superficialInlets .*inlte.* matches no patch; the patches are .*inlet"),
     ("non-uniform mesh", "system/blockMeshDict", ("simpleGrading (1 1 1)", "simpleGrading (1 2 1)"),
      r"the mesh is not a uniform Cartesian grid the coupler supports"),
 ]
