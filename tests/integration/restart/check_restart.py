@@ -1,15 +1,17 @@
 #!/usr/bin/env python3
-"""A run continues from a written time: `cases/wachem2001/run --continue`.
+"""A run continues from a written time and gives the uninterrupted run's result:
+`cases/wachem2001/run --continue`.
 
-Runs the case (600 particles, soft-sphere contacts) to T with a write at T/2, continues a copy of
-it from T/2 to T, and checks what a continued run must do: it reads LIGGGHTS' restart file and the
-gas fields of T/2, has every particle, reproduces the uninterrupted run's first sample after T/2
-closely, and leaves one bed.csv row per sample time (the rows after T/2 replaced, none doubled).
+Runs the case (600 particles, hard-sphere collisions) to T with a write at T/2, continues a copy
+of it from T/2 to T, and checks: the continued run reads LIGGGHTS' restart file and the gas fields
+of T/2, has every particle, leaves one bed.csv row per sample time (the rows after T/2 replaced,
+none doubled), and ends with the uninterrupted run's state (pressure drop and kinetic energy of
+every sample after T/2 within 1e-8).
 
-Not asserted: particle-by-particle equality at T. A dense bed with contacts is chaotic, and
-LIGGGHTS rebuilds and sorts its neighbour lists after a restart, which changes the order of
-floating-point sums; the script prints how far the two runs have drifted apart by T
-(docs/architecture.md). The gas alone continues bit for bit (checked by hand on the empty column).
+With LIGGGHTS' soft-sphere contacts instead, a continued run drifts away from the uninterrupted
+one (LIGGGHTS rebuilds and sorts its neighbour lists after a restart, which reorders sums in a
+chaotic bed; docs/architecture.md); the event-driven hard-sphere fix rebuilds its neighbour
+structure every step in either run, so both follow the same trajectory.
 
 usage: check_restart.py RUN_SCRIPT WORKDIR
 """
@@ -39,7 +41,7 @@ def main():
     shutil.rmtree(work, ignore_errors=True)
     os.makedirs(work)
     whole, cont = os.path.join(work, "whole"), os.path.join(work, "continued")
-    common = ["--particles", "600", "--U", "0.9", "--no-post"]
+    common = ["--particles", "600", "--U", "0.9", "--collisions", "hardsphere", "--no-post"]
     run([run_script, "--time", repr(T), "--write-interval", repr(T / 2), "--out", whole] + common)
     half = "%g" % (T / 2)
     failures = []
@@ -61,13 +63,13 @@ def main():
         failures.append("bed.csv of the continued run has missing or doubled rows")
     if not np.all(b["particles"] == 600):
         failures.append("particles lost")
-    first = np.argmax(b["time"] > T / 2 + 1e-9)
-    d_first = abs(a["pressureDrop"][first] - b["pressureDrop"][first]) / abs(a["pressureDrop"][first])
-    d_end = abs(a["kineticEnergy"][-1] - b["kineticEnergy"][-1]) / a["kineticEnergy"][-1]
-    print("first sample after T/2 (t = %.3f s): pressure drop differs by %.2e (relative)" % (b["time"][first], d_first))
-    print("at T: kinetic energy differs by %.2e (relative), the drift of a chaotic bed" % d_end)
-    if not d_first < 1e-3:
-        failures.append("the first sample after the restart differs by %.2e" % d_first)
+    if a.size == b.size:
+        after = a["time"] > T / 2 + 1e-9
+        for col in ("pressureDrop", "kineticEnergy", "bedHeight"):
+            d = np.max(np.abs(a[col][after] - b[col][after]) / np.maximum(np.abs(a[col][after]), 1e-300))
+            print("%-14s after T/2: largest relative difference whole/continued %.2e" % (col, d))
+            if not d < 1e-8:
+                failures.append("%s differs by %.2e after the restart" % (col, d))
     return foamcase.finish(failures, "run continued from its restart state")
 
 
