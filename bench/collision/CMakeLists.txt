@@ -1,0 +1,3 @@
+# Benchmark of the collision engine (figures for docs/collision.md); not part of the test suite.
+add_executable(bench_collision bench_collision.cpp)
+target_link_libraries(bench_collision PRIVATE lecosim_collision benchmark::benchmark)

@@ -1,0 +1,174 @@
+// Figures of the collision engine (docs/collision.md): collisions per second on a dense 2D bed,
+// cost per collision from 1e3 to 1e5 particles, the per-step prediction rebuild, and the speed-up
+// over the paper's recompute-everything scheme at 3110 particles.
+//
+// Bed: spheres of d = 1.545 mm (paper), area fraction 0.72 (3110 particles in 0.0898 x 0.09 m),
+// walls all round, e = 0.9, mu = 0.3, xi = 0.33, dt = 1e-4 s. The "caller's kick" of every step is
+// a thermostat that rescales the translational energy back to v_rms (default 0.3 m/s), standing in
+// for the gas forces; it is not timed (the timed region is Engine::step alone). Times are CPU
+// time of the thread (StepStats::*_cpu_seconds), so that other processes on a shared core do not
+// inflate them.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <tuple>
+#include <random>
+#include <vector>
+
+#include "lecosim/collision/engine.hpp"
+
+using namespace lecosim::collision;
+
+namespace {
+
+constexpr double kD = 1.545e-3, kPhi = 0.72, kDt = 1e-4;
+
+struct Bed {
+  Domain domain;
+  std::vector<double> x, v, w, r, m;
+  double target_ke = 0.0;
+  ParticleArrays arrays() { return ParticleArrays{r.size(), x.data(), v.data(), w.data(), r.data(), m.data()}; }
+  void thermostat() {
+    double ke = 0;
+    for (std::size_t i = 0; i < r.size(); ++i) ke += 0.5 * m[i] * (v[3 * i] * v[3 * i] + v[3 * i + 1] * v[3 * i + 1]);
+    const double f = std::sqrt(target_ke / ke);
+    for (double& vi : v) vi *= f;
+  }
+};
+
+Bed make_bed(int n, double vrms, unsigned seed = 1) {
+  // square box holding n particles at area fraction kPhi on a square lattice with jitter
+  const double area = n * M_PI * kD * kD / 4.0 / kPhi;
+  const int nx = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n))));
+  const double a = std::sqrt(area) / nx;  // lattice spacing (>= d at kPhi <= pi/4)
+  Bed b;
+  b.domain.dimension = 2;
+  b.domain.lo = Eigen::Vector3d::Zero();
+  b.domain.hi = Eigen::Vector3d(nx * a, nx * a, 1.0);
+  for (int f = 0; f < 4; ++f) b.domain.face_wall[f] = true;
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> g(0.0, 1.0);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const double jitter = 0.49 * (a - kD);
+  for (int k = 0; k < n; ++k) {
+    const int i = k % nx, j = k / nx;
+    b.x.insert(b.x.end(), {(i + 0.5) * a + jitter * u(rng), (j + 0.5) * a + jitter * u(rng), 0.0});
+    b.v.insert(b.v.end(), {vrms * g(rng) / std::sqrt(2.0), vrms * g(rng) / std::sqrt(2.0), 0.0});
+    b.w.insert(b.w.end(), {0.0, 0.0, 0.0});
+    b.r.push_back(kD / 2);
+    b.m.push_back(sphere_mass(1150.0, kD / 2));
+  }
+  b.target_ke = 0.5 * n * b.m[0] * vrms * vrms;
+  return b;
+}
+
+EngineConfig bed_config(const Bed& b, Scheduler s, double skin) {
+  EngineConfig c;
+  c.skin = skin;
+  c.domain = b.domain;
+  c.particle = c.wall = Material{0.9, 0.3, 0.33};
+  c.scheduler = s;
+  return c;
+}
+
+struct Figures {
+  double coll_per_s = 0, ns_per_coll = 0, rebuild_ms = 0, coll_per_step = 0, step_ms = 0;
+};
+// (scheduler, particles, v_rms in cm/s, skin in % of d) -> fastest repetition
+using Key = std::tuple<int, int, int, int>;
+std::map<Key, Figures>& results() {
+  static std::map<Key, Figures> r;
+  return r;
+}
+
+void run_bed(benchmark::State& state, Scheduler sched) {
+  const int n = static_cast<int>(state.range(0));
+  const double vrms = state.range(1) / 100.0;
+  Bed bed = make_bed(n, vrms);
+  const double skin = state.range(2) / 100.0;
+  {  // equilibrate (untimed, 30 ms of bed time) with the event queue: lattice -> dense fluid
+    Engine warmup(bed_config(bed, Scheduler::EventQueue, 0.3));
+    for (int k = 0; k < 300; ++k) {
+      warmup.step(kDt, bed.arrays());
+      bed.thermostat();
+    }
+  }
+  Engine eng(bed_config(bed, sched, skin));
+  long collisions = 0, exits = 0, stale = 0;
+  double t_step = 0, t_rebuild = 0;
+  long steps = 0;
+  for (auto _ : state) {
+    const StepStats& s = eng.step(kDt, bed.arrays());
+    state.SetIterationTime(s.step_cpu_seconds);
+    collisions += s.collisions;
+    exits += s.list_updates;
+    stale += s.stale_events;
+    t_step += s.step_cpu_seconds;
+    t_rebuild += s.rebuild_cpu_seconds;
+    ++steps;
+    bed.thermostat();
+  }
+  Figures f;
+  f.coll_per_s = collisions / t_step;
+  f.ns_per_coll = 1e9 * (t_step - t_rebuild) / std::max(collisions, 1L);
+  f.rebuild_ms = 1e3 * t_rebuild / steps;
+  f.step_ms = 1e3 * t_step / steps;
+  f.coll_per_step = static_cast<double>(collisions) / steps;
+  state.counters["coll_per_s"] = f.coll_per_s;
+  state.counters["ns_per_coll"] = f.ns_per_coll;
+  state.counters["rebuild_ms"] = f.rebuild_ms;
+  state.counters["coll_per_step"] = f.coll_per_step;
+  state.counters["exits_per_coll"] = static_cast<double>(exits) / std::max(collisions, 1L);
+  state.counters["stale_per_coll"] = static_cast<double>(stale) / std::max(collisions, 1L);
+  // Keep the fastest repetition: on a shared machine the minimum is the least disturbed estimate.
+  const Key key{sched == Scheduler::EventQueue ? 0 : 1, n, static_cast<int>(state.range(1)),
+                static_cast<int>(state.range(2))};
+  auto it = results().find(key);
+  if (it == results().end() || f.step_ms < it->second.step_ms) results()[key] = f;
+}
+
+void BM_EventQueue(benchmark::State& state) { run_bed(state, Scheduler::EventQueue); }
+void BM_Reference(benchmark::State& state) { run_bed(state, Scheduler::RecomputeAll); }
+
+}  // namespace
+
+BENCHMARK(BM_EventQueue)
+    ->ArgsProduct({{1000, 3110, 10000, 31100, 100000}, {30}, {30}})
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(300);
+BENCHMARK(BM_EventQueue)  // a more agitated bed: v_rms = 1 m/s
+    ->Args({3110, 100, 30})
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(300);
+BENCHMARK(BM_EventQueue)  // skin sweep at 3110 (the default skin is 0.3)
+    ->ArgsProduct({{3110}, {30}, {10, 20, 40, 60}})
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(300);
+BENCHMARK(BM_Reference)->Args({3110, 30, 30})->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(10);
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  std::printf("\nlecosim collision engine, dense 2D bed (area fraction %.2f, d = %.4g m, dt = %g s), CPU time"
+              " of one thread, fastest repetition\n", kPhi, kD, kDt);
+  std::printf("%-12s %9s %7s %5s %13s %12s %11s %11s %9s\n", "scheduler", "particles", "v_rms", "skin",
+              "collisions/s", "ns/collision", "rebuild ms", "coll./step", "step ms");
+  for (const auto& [key, f] : results()) {
+    const auto [sched, n, vrms, skin] = key;
+    std::printf("%-12s %9d %7.2f %5.2f %13.3g %12.0f %11.4f %11.0f %9.3f\n", sched ? "reference" : "event-queue", n,
+                vrms / 100.0, skin / 100.0, f.coll_per_s, f.ns_per_coll, f.rebuild_ms, f.coll_per_step, f.step_ms);
+  }
+  const auto q = results().find({0, 3110, 30, 30}), r = results().find({1, 3110, 30, 30});
+  if (q != results().end() && r != results().end()) {
+    std::printf("speed-up of the event queue over the reference scheme at 3110 particles: %.0fx per step, "
+                "%.0fx per collision\n",
+                r->second.step_ms / q->second.step_ms, q->second.coll_per_s > 0 ? q->second.coll_per_s / r->second.coll_per_s : 0.0);
+  }
+  return 0;
+}

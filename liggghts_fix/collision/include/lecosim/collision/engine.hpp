@@ -1,0 +1,158 @@
+#pragma once
+// Event-driven hard-sphere collision engine: free flight over one time step with binary collisions
+// executed in time order (van Wachem et al. 2001, section 4, eq. 23), Louge's operator (louge.hpp).
+//
+// Use:
+//   EngineConfig cfg;  cfg.domain = ...;  cfg.particle = {0.9, 0.3, 0.33};
+//   Engine engine(cfg);                      // validates every parameter (ParameterError)
+//   for each step: apply the force kick to v yourself, then
+//   const StepStats& s = engine.step(dt, ParticleArrays{n, x, v, omega, radius, mass});
+//
+// Scheduling (docs/collision.md): one predicted event per particle in an indexed binary heap,
+// per-particle event counters for invalidation, Verlet neighbour lists whose validity is kept by
+// per-particle "bounding sphere" exit events (Donev, Torquato & Stillinger 2005), positions kept as
+// delayed states x(t) = x0 + v t, so a collision costs O(log N) and touches only its two partners.
+// The paper's recompute-everything scheme is Scheduler::RecomputeAll (reference, O(N) per event).
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "lecosim/collision/louge.hpp"
+
+namespace lecosim::collision {
+
+/// A planar wall: the half space (x - point).normal >= 0 is inside the domain.
+struct Plane {
+  Vec3 point = Vec3::Zero();
+  Vec3 normal = Vec3::UnitX();  ///< inward normal, normalised by the engine (must be non-zero)
+  Material material;
+  std::string name = "plane";   ///< used in messages
+};
+
+/// The simulation box. Faces are numbered xlo, xhi, ylo, yhi, zlo, zhi.
+struct Domain {
+  int dimension = 3;                       ///< 2: centres move in the x-y plane, spin about z only
+  Vec3 lo = Vec3::Zero();                  ///< box lower corner, m
+  Vec3 hi = Vec3::Ones();                  ///< box upper corner, m
+  std::array<bool, 3> periodic{};          ///< periodic directions (minimum image)
+  std::array<bool, 6> face_wall{};         ///< planar wall on a face (boundary f); not on periodic faces
+};
+
+enum class Scheduler {
+  EventQueue,   ///< default: heap + neighbour lists + local invalidation, O(log N) per collision
+  RecomputeAll  ///< reference: every particle's next event recomputed after every event, O(N)
+};
+
+enum class OverlapPolicy {
+  Error,  ///< default: StateError naming the first overlapping pair (or particle and wall)
+  Allow   ///< overlapping pairs that approach collide at once; separating overlaps are left alone
+};
+
+struct EngineConfig {
+  Domain domain;
+  Material particle;     ///< particle-particle contacts
+  Material wall;         ///< particle-wall contacts of the box faces (planes carry their own)
+  std::vector<Plane> planes;
+  /// Neighbour-list skin as a fraction of the largest diameter, (0, 2]. Lists hold pairs with
+  /// |c_i - c_j| <= R_i + R_j + skin; a particle's list is rebuilt when it has moved skin/2.
+  double skin = 0.3;
+  /// TC model (Luding & McNamara 1998): a collision of a particle whose previous collision was
+  /// less than tc ago is elastic and frictionless (e = 1, no tangential impulse). Seconds, >= 0;
+  /// 0 disables. Default 1e-5 s ~ Hertzian contact duration of the paper's 1.5 mm polystyrene spheres.
+  double tc = 1.0e-5;
+  /// Optional bound of the TC model: only impacts with normal speed below tc_velocity (m/s, > 0)
+  /// are made elastic. Default infinity: the plain TC model of Luding & McNamara.
+  double tc_velocity = std::numeric_limits<double>::infinity();
+  /// Per-particle cap, >= 1: a particle with this many collisions in one step is brought to rest
+  /// and acts as a static obstacle (infinite mass) for the rest of the step (resting contacts).
+  long max_collisions_per_particle = 100;
+  /// Total cap, >= 1: at most this x max(N, 10) events per step; reaching it ends the step early
+  /// at the time reached (positions held there), with a warning. Never a silent hang.
+  long max_events_per_particle = 1000;
+  Scheduler scheduler = Scheduler::EventQueue;
+  OverlapPolicy overlap = OverlapPolicy::Error;
+  /// Relative tolerance of the overlap check: a pair overlaps if |r12| < (R1 + R2)(1 - tol).
+  double overlap_tolerance = 1.0e-9;
+  /// Positions written back are wrapped into the box along periodic directions. false: they stay
+  /// continuous (x_in + displacement), for hosts that keep image flags (the LIGGGHTS fix).
+  bool wrap_positions = true;
+  /// Receives warnings (cap reached, escapes). Default: std::cerr.
+  std::function<void(const std::string&)> warn;
+};
+
+/// Caller-owned particle arrays, LAMMPS layout (x[3*i + k]). In 2D only x, y of x and v and the
+/// z component of omega are read and written; the rest is left untouched.
+struct ParticleArrays {
+  std::size_t n = 0;
+  double* x = nullptr;             ///< positions, m (in/out)
+  double* v = nullptr;             ///< velocities after the force kick, m/s (in/out)
+  double* omega = nullptr;         ///< angular velocities, rad/s (in/out)
+  const double* radius = nullptr;  ///< radii, m
+  const double* mass = nullptr;    ///< sphere masses (pi d^3 rho / 6 also in 2D), kg
+};
+
+/// Diagnostics of the last step.
+struct StepStats {
+  long collisions = 0;           ///< pair + wall collisions
+  long pair_collisions = 0;
+  long wall_collisions = 0;
+  long sliding_collisions = 0;   ///< collisions on the sliding branch
+  long max_collisions_one_particle = 0;
+  long tc_activations = 0;       ///< collisions made elastic by the TC model
+  long frozen_particles = 0;     ///< particles brought to rest by max_collisions_per_particle
+  long list_updates = 0;         ///< neighbour-list exit events (one particle's list rebuilt)
+  long stale_events = 0;         ///< invalidated predictions popped and recomputed
+  long full_rebuilds = 0;        ///< neighbour lists rebuilt from scratch this step
+  bool cap_reached = false;      ///< the total cap ended the step early
+  long cap_hits = 0;             ///< cumulative number of steps ended by a cap
+  long escapes = 0;              ///< particles found behind a wall after the step (should be 0)
+  double time_reached = 0.0;     ///< = dt unless a cap was reached
+  double ke_translational = 0.0; ///< sum 1/2 m v^2 after the step, J
+  double ke_rotational = 0.0;    ///< sum 1/2 I w^2 after the step, J
+  double rebuild_seconds = 0.0;  ///< wall-clock time of the per-step prediction rebuild
+  double step_seconds = 0.0;     ///< wall-clock time of the whole step
+  double rebuild_cpu_seconds = 0.0;  ///< the same two as CPU time of the calling thread
+  double step_cpu_seconds = 0.0;
+};
+
+class Engine {
+ public:
+  explicit Engine(EngineConfig config);
+  ~Engine();
+  Engine(Engine&&) noexcept;
+  Engine& operator=(Engine&&) noexcept;
+
+  /// Free flight over dt with collisions in time order. Throws ParameterError (dt, radius, mass)
+  /// and StateError (overlap, particle behind a wall) before changing anything.
+  const StepStats& step(double dt, const ParticleArrays& particles);
+
+  const StepStats& last() const noexcept;
+  long total_collisions() const noexcept;
+  long total_escapes() const noexcept;
+  long total_tc_activations() const noexcept;
+  long total_cap_hits() const noexcept;
+  /// Particle-steps ended at rest by max_collisions_per_particle.
+  long total_frozen() const noexcept;
+  /// Simulated time accumulated over all steps, s.
+  double time() const noexcept;
+  const EngineConfig& config() const noexcept;
+  /// Forget neighbour lists and TC history (e.g. after the caller reordered the particles).
+  void invalidate();
+
+  struct Impl;
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+/// Collision time of two spheres (eq. 23): the smallest t >= 0 with |r + v t| = s, for relative
+/// position r = r2 - r1 and velocity v = v2 - v1; +infinity if they do not approach or miss.
+/// Touching or overlapping approaching spheres give 0.
+double pair_collision_time(const Vec3& r, const Vec3& v, double s);
+
+}  // namespace lecosim::collision

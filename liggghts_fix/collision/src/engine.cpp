@@ -1,0 +1,1077 @@
+// Event-driven hard-sphere engine: see engine.hpp and docs/collision.md.
+#include "lecosim/collision/engine.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <chrono>
+#include <ctime>
+#include <cmath>
+#include <iostream>
+#include <sstream>
+#include <utility>
+
+#include "lecosim/collision/error.hpp"
+
+namespace lecosim::collision {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr int kNoPartner = -1;
+/// Hot::last encoding: >= 0 particle index, -1 none, -2 - w wall w.
+constexpr int wall_code(int w) { return -2 - w; }
+
+enum Kind : std::uint8_t { kNone = 0, kPair, kWall, kExit };
+
+const char* const kFaceNames[6] = {"xlo", "xhi", "ylo", "yhi", "zlo", "zhi"};
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+/// CPU time of the calling thread, s (immune to other processes sharing the core).
+double thread_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+}  // namespace
+
+double pair_collision_time(const Vec3& r, const Vec3& v, double s) {
+  const double b = r.dot(v);
+  if (b >= 0.0) return kInf;
+  const double dd = r.squaredNorm() - s * s;
+  if (dd <= 0.0) return 0.0;
+  const double disc = b * b - v.squaredNorm() * dd;
+  if (disc <= 0.0) return kInf;
+  return dd / (-b + std::sqrt(disc));  // = (-b - sqrt(disc)) / v^2 without cancellation
+}
+
+// ------------------------------------------------------------------------------------------------
+struct Engine::Impl {
+  explicit Impl(EngineConfig c) : cfg(std::move(c)) {}
+  virtual ~Impl() = default;
+  virtual const StepStats& step(double dt, const ParticleArrays& p) = 0;
+  virtual void invalidate() = 0;
+
+  void warn(const std::string& msg) const {
+    if (cfg.warn) cfg.warn(msg);
+    else std::cerr << "WARNING: " << msg << std::endl;
+  }
+
+  EngineConfig cfg;
+  StepStats stats;
+  long total_collisions = 0;
+  long total_escapes = 0;
+  long total_tc = 0;
+  long total_caps = 0;
+  long total_frozen = 0;
+  double time = 0.0;
+};
+
+namespace {
+
+template <int D>
+class EngineD final : public Engine::Impl {
+  using Vec = Eigen::Matrix<double, D, 1>;
+  struct WallD {
+    Vec p;
+    Vec n;
+    Material m;
+    std::string name;
+  };
+  /// What a pair prediction reads of a neighbour, in one place (one or two cache lines).
+  struct Hot {
+    Vec x0 = Vec::Zero();
+    Vec v = Vec::Zero();
+    double r = 0.0;
+    std::uint32_t cnt = 0;   // event counter: bumped whenever the velocity changes
+    int last = kNoPartner;   // last collision partner in this step (wall_code(w) for walls)
+  };
+  /// The particle's own data: its predicted event, spin, inertia and per-step bookkeeping.
+  /// The particle's predicted event and what recompute() needs besides the neighbours (32 B).
+  struct Ev {
+    double ev_t = kInf;
+    int partner = 0;
+    std::uint32_t pc = 0;  // partner's counter when the event was predicted
+    std::uint8_t kind = kNone;
+    int nnb = 0;              // neighbour count
+    int nup = 0;              // the first nup neighbours have larger indices (half list)
+    std::uint64_t wmask = 0;  // walls within reach of the bounding sphere
+  };
+  /// What only a collision of the particle needs (64 B).
+  struct Dyn {
+    int ncoll = 0;          // collisions in this step
+    bool frozen = false;    // brought to rest by the per-particle cap for the rest of the step
+    double tlast = -kInf;   // absolute time of the last collision (TC model)
+    double mass = 0.0, inv_m = 0.0, inv_i = 0.0;
+    Vec3 w = Vec3::Zero();
+  };
+  struct Link {
+    Vec c = Vec::Zero();      // list centre
+    Vec shift = Vec::Zero();  // periodic wraps applied inside this step (undone if !wrap_positions)
+    int next = -1, prev = -1, cell = 0;
+  };
+  struct HeapEntry {
+    double t;
+    int id;
+  };
+
+ public:
+  explicit EngineD(EngineConfig c) : Engine::Impl(std::move(c)) {
+    const Domain& d = cfg.domain;
+    for (int k = 0; k < D; ++k) {
+      lo_[k] = d.lo[k];
+      hi_[k] = d.hi[k];
+      len_[k] = d.hi[k] - d.lo[k];
+      periodic_[k] = d.periodic[k];
+    }
+    for (int f = 0; f < 2 * D; ++f) {
+      if (!d.face_wall[f]) continue;
+      const int k = f / 2;
+      WallD w;
+      w.p = Vec::Zero();
+      w.n = Vec::Zero();
+      w.p[k] = (f % 2 == 0) ? lo_[k] : hi_[k];
+      w.n[k] = (f % 2 == 0) ? 1.0 : -1.0;
+      w.m = cfg.wall;
+      w.name = std::string("box face ") + kFaceNames[f];
+      walls_.push_back(w);
+    }
+    for (const Plane& pl : cfg.planes) {
+      WallD w;
+      w.p = pl.point.template head<D>();
+      w.n = pl.normal.template head<D>().normalized();
+      w.m = pl.material;
+      w.name = pl.name;
+      walls_.push_back(w);
+    }
+    tc_ = cfg.tc;
+    for (int k = 0; k < D; ++k) any_periodic_ = any_periodic_ || periodic_[k];
+  }
+
+  void invalidate() override {
+    lists_valid_ = false;
+    n_ = 0;
+  }
+
+  const StepStats& step(double dt, const ParticleArrays& p) override {
+    const auto t_start = Clock::now();
+    const double cpu_start = thread_cpu_seconds();
+    if (!(dt > 0.0) || !std::isfinite(dt)) throw ParameterError("dt", dt, "> 0 and finite");
+    if (p.n > 0 && (!p.x || !p.v || !p.omega || !p.radius || !p.mass)) {
+      throw ParameterError("particles", "a null array", "x, v, omega, radius and mass all non-null");
+    }
+    const long caps_before = stats.cap_hits;
+    stats = StepStats{};
+    stats.cap_hits = caps_before;
+    load(p);  // may throw; the caller's arrays are untouched until write_back()
+    predict_all(dt);
+    stats.rebuild_seconds = seconds_since(t_start);
+    stats.rebuild_cpu_seconds = thread_cpu_seconds() - cpu_start;
+
+    double t_end = dt;
+    if (cfg.scheduler == Scheduler::EventQueue) {
+      t_end = run_queue(dt);
+    } else {
+      t_end = run_reference(dt);
+    }
+    write_back(p, t_end);
+    stats.time_reached = t_end;
+    total_collisions += stats.collisions;
+    if (stats.frozen_particles > 0) {
+      ++freeze_steps_;
+      if (freeze_steps_ == next_freeze_warning_) {
+        next_freeze_warning_ *= 10;
+        std::ostringstream s;
+        s << "lecosim collision: " << stats.frozen_particles << " particle(s) reached max_collisions_per_particle = "
+          << cfg.max_collisions_per_particle << " in this step and were brought to rest for its remainder "
+          << "(resting contacts; step " << freeze_steps_ << " with this remedy, next warning at step "
+          << next_freeze_warning_ << " of it). Count: StepStats::frozen_particles";
+        warn(s.str());
+      }
+    }
+    total_frozen += stats.frozen_particles;
+    total_tc += stats.tc_activations;
+    total_escapes += stats.escapes;
+    time += dt;
+    stats.step_seconds = seconds_since(t_start);
+    stats.step_cpu_seconds = thread_cpu_seconds() - cpu_start;
+    return stats;
+  }
+
+ private:
+  // ---------------------------------------------------------------- geometry helpers
+  void min_image(Vec& dx) const {
+    for (int k = 0; k < D; ++k) {
+      if (!periodic_[k]) continue;
+      if (dx[k] > 0.5 * len_[k]) dx[k] -= len_[k];
+      else if (dx[k] < -0.5 * len_[k]) dx[k] += len_[k];
+    }
+  }
+  Vec pos(int i, double t) const { return p_[i].x0 + p_[i].v * t; }
+
+  int cell_coord(double c, int k) const {
+    int idx = static_cast<int>(std::floor((c - lo_[k]) * inv_cw_[k]));
+    if (periodic_[k]) {
+      idx %= nc_[k];
+      if (idx < 0) idx += nc_[k];
+    } else {
+      idx = std::clamp(idx, 0, nc_[k] - 1);
+    }
+    return idx;
+  }
+  int cell_of(const Vec& c) const {
+    int id = 0;
+    for (int k = D - 1; k >= 0; --k) id = id * nc_[k] + cell_coord(c[k], k);
+    return id;
+  }
+  template <class F>
+  void for_each_near_cell(const Vec& c, F&& f) const {
+    int from[D], to[D];
+    for (int k = 0; k < D; ++k) {
+      const int ck = cell_coord(c[k], k);
+      if (periodic_[k] && nc_[k] < 3) {
+        from[k] = 0;
+        to[k] = nc_[k] - 1;
+      } else if (periodic_[k]) {
+        from[k] = ck - 1;
+        to[k] = ck + 1;
+      } else {
+        from[k] = std::max(ck - 1, 0);
+        to[k] = std::min(ck + 1, nc_[k] - 1);
+      }
+    }
+    auto wrap = [this](int a, int k) { return a < 0 ? a + nc_[k] : (a >= nc_[k] ? a - nc_[k] : a); };
+    if constexpr (D == 2) {
+      for (int b = from[1]; b <= to[1]; ++b) {
+        const int row = wrap(b, 1) * nc_[0];
+        for (int a = from[0]; a <= to[0]; ++a) f(row + wrap(a, 0));
+      }
+    } else {
+      for (int cz = from[2]; cz <= to[2]; ++cz)
+        for (int b = from[1]; b <= to[1]; ++b) {
+          const int row = (wrap(cz, 2) * nc_[1] + wrap(b, 1)) * nc_[0];
+          for (int a = from[0]; a <= to[0]; ++a) f(row + wrap(a, 0));
+        }
+    }
+  }
+
+  // ---------------------------------------------------------------- loading and lists
+  void load(const ParticleArrays& p) {
+    const int n = static_cast<int>(p.n);
+    bool full = !lists_valid_ || n != n_;
+    if (n != n_) resize(n);
+    for (int i = 0; i < n; ++i) {
+      const double r = p.radius[i];
+      const double m = p.mass[i];
+      if (r != p_[i].r) {
+        if (!(r > 0.0) || !std::isfinite(r)) throw ParameterError("radius[" + std::to_string(i) + "]", r, "> 0 and finite");
+        full = true;
+      }
+      if (m != dyn_[i].mass || r != p_[i].r) {
+        if (!(m > 0.0) || !std::isfinite(m)) throw ParameterError("mass[" + std::to_string(i) + "]", m, "> 0 and finite");
+      }
+    }
+    // Everything validated that can be; now commit.
+    for (int i = 0; i < n; ++i) {
+      const double r = p.radius[i];
+      const double m = p.mass[i];
+      if (m != dyn_[i].mass || r != p_[i].r) {
+        dyn_[i].mass = m;
+        p_[i].r = r;
+        dyn_[i].inv_m = 1.0 / m;
+        dyn_[i].inv_i = 1.0 / (0.4 * m * r * r);
+      }
+      for (int k = 0; k < D; ++k) {
+        p_[i].x0[k] = p.x[3 * i + k];
+        p_[i].v[k] = p.v[3 * i + k];
+      }
+      if constexpr (D == 2) {
+        dyn_[i].w = Vec3(0.0, 0.0, p.omega[3 * i + 2]);
+      } else {
+        dyn_[i].w = Vec3(p.omega[3 * i], p.omega[3 * i + 1], p.omega[3 * i + 2]);
+      }
+      p_[i].last = kNoPartner;
+      dyn_[i].ncoll = 0;
+      dyn_[i].frozen = false;
+      if (any_periodic_) link_[i].shift = Vec::Zero();
+    }
+    if (full) {
+      full_rebuild(/*check=*/true);
+      return;
+    }
+    // Lists stay valid while every particle is within skin/2 of its list centre.
+    int moved = 0;
+    for (int i = 0; i < n; ++i) {
+      Vec d = p_[i].x0 - link_[i].c;
+      if (d.squaredNorm() <= h2_) continue;
+      min_image(d);
+      if (d.squaredNorm() <= h2_) {
+        link_[i].c = p_[i].x0 - d;  // the caller wrapped the particle: follow it with its centre
+        continue;
+      }
+      moved_[moved++] = i;
+    }
+    if (moved > n / 16 + 1) {
+      full_rebuild(/*check=*/true);
+    } else {
+      for (int k = 0; k < moved; ++k) rebuild_list(moved_[k], 0.0);
+      if (moved > 0) check_overlaps();
+    }
+  }
+
+  void resize(int n) {
+    n_ = n;
+    p_.assign(n, Hot{});
+    ev_.assign(n, Ev{});
+    dyn_.assign(n, Dyn{});
+    link_.assign(n, Link{});
+    hpos_.assign(n, -1);
+    heap_.clear();
+    heap_.reserve(n);
+    moved_.assign(n, 0);
+    lists_valid_ = false;
+  }
+
+  void setup_grid() {
+    double rmax = 0.0;
+    for (int i = 0; i < n_; ++i) rmax = std::max(rmax, p_[i].r);
+    if (n_ == 0) rmax = 1.0;
+    skin_ = cfg.skin * 2.0 * rmax;
+    h2_ = 0.25 * skin_ * skin_;
+    const double cut = 2.0 * rmax + skin_;
+    long total = 1;
+    for (int k = 0; k < D; ++k) {
+      if (periodic_[k] && len_[k] < 2.0 * cut) {
+        std::ostringstream s;
+        s << "periodic length " << len_[k] << " m along " << "xyz"[k] << " is too short for the "
+          << "minimum image: must be >= 2 (d_max + skin) = " << 2.0 * cut << " m";
+        throw StateError(s.str());
+      }
+      nc_[k] = std::max(1, static_cast<int>(std::floor(len_[k] / cut)));
+      total *= nc_[k];
+    }
+    const long max_cells = std::max<long>(64, 8L * n_);
+    if (total > max_cells) {  // sparse system in a big box: coarser cells, bounded memory
+      const double f = std::pow(static_cast<double>(total) / max_cells, 1.0 / D);
+      total = 1;
+      for (int k = 0; k < D; ++k) {
+        nc_[k] = std::max(1, static_cast<int>(nc_[k] / f));
+        total *= nc_[k];
+      }
+    }
+    for (int k = 0; k < D; ++k) inv_cw_[k] = nc_[k] / len_[k];
+    head_.assign(total, -1);
+    if (cap_ == 0) cap_ = (D == 2) ? 12 : 32;
+  }
+
+  void cell_insert(int i) {
+    const int c = cell_of(link_[i].c);
+    link_[i].cell = c;
+    link_[i].prev = -1;
+    link_[i].next = head_[c];
+    if (head_[c] >= 0) link_[head_[c]].prev = i;
+    head_[c] = i;
+  }
+  void cell_remove(int i) {
+    if (link_[i].prev >= 0) link_[link_[i].prev].next = link_[i].next;
+    else head_[link_[i].cell] = link_[i].next;
+    if (link_[i].next >= 0) link_[link_[i].next].prev = link_[i].prev;
+  }
+
+  bool within_cutoff(int i, int j) const {
+    Vec d = link_[j].c - link_[i].c;
+    min_image(d);
+    const double s = p_[i].r + p_[j].r + skin_;
+    return d.squaredNorm() <= s * s;
+  }
+
+  std::uint64_t wall_mask(int i) const {
+    std::uint64_t m = 0;
+    const double reach = std::sqrt(h2_) * (1.0 + 1e-9) + 1e-12 * p_[i].r;
+    for (std::size_t w = 0; w < walls_.size(); ++w) {
+      const double dist = (link_[i].c - walls_[w].p).dot(walls_[w].n) - p_[i].r;
+      if (dist <= reach) m |= (std::uint64_t{1} << w);
+    }
+    return m;
+  }
+
+  void wrap_into_box(int i, double t) {
+    for (int k = 0; k < D; ++k) {
+      if (!periodic_[k]) continue;
+      const double xk = p_[i].x0[k] + p_[i].v[k] * t;
+      const double s = xk < lo_[k] ? len_[k] : (xk >= hi_[k] ? -len_[k] : 0.0);
+      p_[i].x0[k] += s;
+      link_[i].shift[k] += s;
+    }
+  }
+
+  /// Centres at the current positions (time 0), then lists from the centres.
+  void full_rebuild(bool check) {
+    setup_grid();
+    for (int i = 0; i < n_; ++i) {
+      wrap_into_box(i, 0.0);
+      link_[i].c = p_[i].x0;
+    }
+    build_lists_from_centres();
+    ++stats.full_rebuilds;
+    lists_valid_ = true;
+    if (check) {
+      check_overlaps();
+      for (int i = 0; i < n_; ++i) dyn_[i].tlast = -kInf;
+    }
+  }
+
+  void build_lists_from_centres() {
+    for (;;) {
+      std::fill(head_.begin(), head_.end(), -1);
+      for (int i = 0; i < n_; ++i) cell_insert(i);
+      nbr_.assign(static_cast<std::size_t>(n_) * cap_, 0);
+      for (Ev& e : ev_) e.nnb = e.nup = 0;
+      bool overflow = false;
+      for (int i = 0; i < n_ && !overflow; ++i) {
+        for_each_near_cell(link_[i].c, [&](int cell) {
+          for (int j = head_[cell]; j >= 0 && !overflow; j = link_[j].next) {
+            if (j <= i || !within_cutoff(i, j)) continue;
+            if (ev_[i].nnb == cap_ || ev_[j].nnb == cap_) {
+              overflow = true;
+              break;
+            }
+            add_neighbour(i, j);
+            add_neighbour(j, i);
+          }
+        });
+      }
+      if (!overflow) break;
+      cap_ *= 2;
+    }
+    for (int i = 0; i < n_; ++i) ev_[i].wmask = wall_mask(i);
+  }
+
+  // Each list is partitioned: entries [0, nup) have larger indices than the owner, [nup, nnb)
+  // smaller ones, so the per-step rebuild walks each pair once without a test (half list).
+  void add_neighbour(int a, int b) {  // capacity checked by the caller
+    int* l = &nbr_[static_cast<std::size_t>(a) * cap_];
+    Ev& e = ev_[a];
+    if (b > a) {
+      l[e.nnb++] = l[e.nup];  // the first "down" entry moves to the end (no-op if none)
+      l[e.nup++] = b;
+    } else {
+      l[e.nnb++] = b;
+    }
+  }
+  void remove_neighbour(int a, int b) {
+    int* l = &nbr_[static_cast<std::size_t>(a) * cap_];
+    Ev& e = ev_[a];
+    for (int k = 0; k < e.nnb; ++k) {
+      if (l[k] != b) continue;
+      if (k < e.nup) {  // fill the hole with the last "up" entry, that one's slot with the last entry
+        l[k] = l[e.nup - 1];
+        l[e.nup - 1] = l[e.nnb - 1];
+        --e.nup;
+      } else {
+        l[k] = l[e.nnb - 1];
+      }
+      --e.nnb;
+      return;
+    }
+    assert(false && "neighbour lists must be symmetric");
+  }
+
+  /// Particle i left its bounding sphere at time t (or the caller moved it): new centre, new list.
+  void rebuild_list(int i, double t) {
+    wrap_into_box(i, t);
+    const Vec xi = pos(i, t);
+    const int* li = &nbr_[static_cast<std::size_t>(i) * cap_];
+    for (int k = 0; k < ev_[i].nnb; ++k) remove_neighbour(li[k], i);
+    ev_[i].nnb = ev_[i].nup = 0;
+    cell_remove(i);
+    link_[i].c = xi;
+    cell_insert(i);
+    bool overflow = false;
+    for_each_near_cell(link_[i].c, [&](int cell) {
+      for (int j = head_[cell]; j >= 0 && !overflow; j = link_[j].next) {
+        if (j == i || !within_cutoff(i, j)) continue;
+        if (ev_[i].nnb == cap_ || ev_[j].nnb == cap_) {
+          overflow = true;
+          break;
+        }
+        add_neighbour(i, j);
+        add_neighbour(j, i);
+      }
+    });
+    if (overflow) {  // a denser neighbourhood than ever before: wider lists for everybody
+      cap_ *= 2;
+      build_lists_from_centres();
+      ++stats.full_rebuilds;
+    } else {
+      ev_[i].wmask = wall_mask(i);
+    }
+  }
+
+  void check_overlaps() const {
+    const double tol = 1.0 - cfg.overlap_tolerance;
+    for (int i = 0; i < n_; ++i) {
+      for (std::size_t w = 0; w < walls_.size(); ++w) {
+        const double dist = (p_[i].x0 - walls_[w].p).dot(walls_[w].n);
+        const bool behind = dist < 0.0;
+        if (behind || (cfg.overlap == OverlapPolicy::Error && dist < p_[i].r * tol)) {
+          std::ostringstream s;
+          s.precision(10);
+          s << "particle " << i << " (radius " << p_[i].r << " m) "
+            << (behind ? "is behind " : "overlaps ") << walls_[w].name << ": centre distance " << dist
+            << " m" << (behind ? "" : " < radius; move it inside or use overlap policy Allow");
+          throw StateError(s.str(), {i});
+        }
+      }
+      if (cfg.overlap != OverlapPolicy::Error) continue;
+      const int* li = &nbr_[static_cast<std::size_t>(i) * cap_];
+      for (int k = 0; k < ev_[i].nnb; ++k) {
+        const int j = li[k];
+        if (j <= i) continue;
+        Vec d = p_[j].x0 - p_[i].x0;
+        min_image(d);
+        const double s = p_[i].r + p_[j].r;
+        if (d.squaredNorm() < s * s * tol * tol) {
+          std::ostringstream str;
+          str.precision(10);
+          str << "particles " << i << " and " << j << " overlap: centre distance " << d.norm()
+              << " m < sum of radii " << s << " m (overlap policy Error; use Allow to let "
+              << "approaching overlapping pairs collide at once)";
+          throw StateError(str.str(), {i, j});
+        }
+      }
+    }
+  }
+
+  // ---------------------------------------------------------------- predictions
+  double predict_pair(int i, int j, double t) const {
+    const Vec dv = p_[j].v - p_[i].v;
+    Vec dx = (p_[j].x0 - p_[i].x0) + dv * t;
+    min_image(dx);
+    // pair_collision_time() restricted to the horizon. Most listed pairs cannot touch before the
+    // end of the step: f(tau) = |dx + dv tau|^2 - s^2 is still decreasing at T = horizon - t
+    // (-b >= vv T) and still positive there. One well-predicted test skips sqrt and division.
+    const double b = dx.dot(dv);
+    const double vv = dv.squaredNorm();
+    const double s = p_[i].r + p_[j].r;
+    const double dd = dx.squaredNorm() - s * s;
+    const double T = horizon_ - t;
+    const double fT = dd + T * (2.0 * b + vv * T);
+    if ((b >= 0.0) | ((-b >= vv * T) & (fT > 0.0))) return kInf;
+    const double disc = b * b - vv * dd;  // > 0 whenever dd <= 0 and b < 0
+    if (disc <= 0.0) return kInf;
+    return t + std::max(dd, 0.0) / (std::sqrt(disc) - b);
+  }
+  double predict_wall(int i, int w, double t) const {
+    const WallD& wl = walls_[w];
+    const double vn = p_[i].v.dot(wl.n);
+    if (vn >= 0.0) return kInf;
+    const double h = (pos(i, t) - wl.p).dot(wl.n) - p_[i].r;
+    if (h <= 0.0) return t;
+    return t + h / (-vn);
+  }
+  double predict_exit(int i, double t) const {
+    const double vv = p_[i].v.squaredNorm();
+    if (vv == 0.0) return kInf;
+    const Vec d = pos(i, t) - link_[i].c;
+    const double b = d.dot(p_[i].v);
+    const double cc = d.squaredNorm() - h2_;
+    if (cc >= 0.0) return t;
+    const double disc = std::sqrt(b * b - vv * cc);
+    return t + (b > 0.0 ? -cc / (b + disc) : (disc - b) / vv);
+  }
+  bool mutual_last(int i, int j) const { return p_[i].last == j && p_[j].last == i; }
+
+  void set_event(int i, double t, Kind k, int partner, std::uint32_t pc) {
+    ev_[i].ev_t = t;
+    ev_[i].kind = k;
+    ev_[i].partner = partner;
+    ev_[i].pc = pc;
+  }
+
+  /// Earliest event of particle i after time t (within the horizon), over its list, walls, exit.
+  void recompute(int i, double t) {
+    // A frozen particle (v = 0) still predicts its pairs: its neighbours may now run into it.
+    double best = horizon_;
+    Kind kind = kNone;
+    int partner = 0;
+    const int* li = &nbr_[static_cast<std::size_t>(i) * cap_];
+    for (int k = 0; k < ev_[i].nnb; ++k) {
+      const int j = li[k];
+      const double tt = predict_pair(i, j, t);
+      if (tt < best && !mutual_last(i, j)) {
+        best = tt;
+        kind = kPair;
+        partner = j;
+      }
+    }
+    for (std::uint64_t m = ev_[i].wmask; m; m &= m - 1) {
+      const int w = __builtin_ctzll(m);
+      if (p_[i].last == wall_code(w)) continue;
+      const double tt = predict_wall(i, w, t);
+      if (tt < best) {
+        best = tt;
+        kind = kWall;
+        partner = w;
+      }
+    }
+    const double te = predict_exit(i, t);
+    if (te < best) {
+      best = te;
+      kind = kExit;
+    }
+    if (kind == kNone) best = kInf;
+    set_event(i, best, kind, partner, kind == kPair ? p_[partner].cnt : 0);
+  }
+
+  /// All predictions at the start of the step: each listed pair once, then walls and exits.
+  void predict_all(double dt) {
+    horizon_ = dt;
+    for (int i = 0; i < n_; ++i) set_event(i, kInf, kNone, 0, 0);
+    for (int i = 0; i < n_; ++i) {
+      const int* li = &nbr_[static_cast<std::size_t>(i) * cap_];
+#ifndef NDEBUG
+      for (int k = 0; k < ev_[i].nnb; ++k) assert((k < ev_[i].nup) == (li[k] > i) && "list partition");
+#endif
+      for (int k = 0; k < ev_[i].nup; ++k) {  // j > i: each pair once
+        const int j = li[k];
+        const double tt = predict_pair(i, j, 0.0);
+        if (tt > dt) continue;
+        if (tt < ev_[i].ev_t) set_event(i, tt, kPair, j, p_[j].cnt);
+        if (tt < ev_[j].ev_t) set_event(j, tt, kPair, i, p_[i].cnt);
+      }
+    }
+    for (int i = 0; i < n_; ++i) {
+      for (std::uint64_t m = ev_[i].wmask; m; m &= m - 1) {
+        const int w = __builtin_ctzll(m);
+        const double tt = predict_wall(i, w, 0.0);
+        if (tt <= dt && tt < ev_[i].ev_t) set_event(i, tt, kWall, w, 0);
+      }
+      // |x + v t - c| <= |x - c| + |v| t and (a + b)^2 <= 2 (a^2 + b^2): no exit within dt, no sqrt
+      const double d2 = (p_[i].x0 - link_[i].c).squaredNorm(), v2 = p_[i].v.squaredNorm() * dt * dt;
+      if (2.0 * (d2 + v2) < h2_) continue;
+      const double te = predict_exit(i, 0.0);
+      if (te <= dt && te < ev_[i].ev_t) set_event(i, te, kExit, 0, 0);
+    }
+    if (cfg.scheduler == Scheduler::EventQueue) {
+      heap_.clear();
+      for (int i = 0; i < n_; ++i) {
+        if (ev_[i].ev_t <= dt) {
+          hpos_[i] = static_cast<int>(heap_.size());
+          heap_.push_back({ev_[i].ev_t, i});
+        } else {
+          hpos_[i] = -1;
+        }
+      }
+      if (heap_.size() > 1) {
+        for (int k = (static_cast<int>(heap_.size()) - 2) / kArity; k >= 0; --k) sift_down(k);
+      }
+    }
+  }
+
+  // ---------------------------------------------------------------- indexed 4-ary heap
+  // (children of k: 4k+1 .. 4k+4, one cache line of entries; half the depth of a binary heap)
+  static constexpr int kArity = 4;
+  void sift_up(int k) {
+    const HeapEntry e = heap_[k];
+    while (k > 0) {
+      const int parent = (k - 1) / kArity;
+      if (!(e.t < heap_[parent].t)) break;
+      heap_[k] = heap_[parent];
+      hpos_[heap_[k].id] = k;
+      k = parent;
+    }
+    heap_[k] = e;
+    hpos_[e.id] = k;
+  }
+  void sift_down(int k) {
+    const int size = static_cast<int>(heap_.size());
+    const HeapEntry e = heap_[k];
+    for (;;) {
+      const int first = kArity * k + 1;
+      if (first >= size) break;
+      const int last = std::min(first + kArity, size);
+      int c = first;
+      double tmin = heap_[first].t;
+      for (int cc = first + 1; cc < last; ++cc) {  // branch-free minimum of the siblings
+        const double tcc = heap_[cc].t;
+        const bool less = tcc < tmin;
+        c = less ? cc : c;
+        tmin = less ? tcc : tmin;
+      }
+      if (!(tmin < e.t)) break;
+      heap_[k] = heap_[c];
+      hpos_[heap_[k].id] = k;
+      k = c;
+    }
+    heap_[k] = e;
+    hpos_[e.id] = k;
+  }
+  /// Puts particle i's (new) event time into the heap, or removes it when it has none.
+  void heap_update(int i) {
+    const double t = ev_[i].ev_t;
+    int k = hpos_[i];
+    if (k < 0) {
+      if (!(t <= horizon_)) return;
+      k = static_cast<int>(heap_.size());
+      heap_.push_back({t, i});
+      sift_up(k);
+      return;
+    }
+    if (!(t <= horizon_)) {  // remove
+      const HeapEntry last = heap_.back();
+      heap_.pop_back();
+      hpos_[i] = -1;
+      if (last.id == i) return;
+      heap_[k] = last;
+      hpos_[last.id] = k;
+      if (k > 0 && last.t < heap_[(k - 1) / kArity].t) sift_up(k);
+      else sift_down(k);
+      return;
+    }
+    const double old = heap_[k].t;
+    heap_[k].t = t;
+    if (t < old) sift_up(k);
+    else sift_down(k);
+  }
+
+  // ---------------------------------------------------------------- collisions
+  /// TC model with an impact-velocity bound: elastic and frictionless if a partner collided less
+  /// than tc ago AND the normal impact speed vn is below tc_velocity (docs/collision.md, section 5).
+  Material contact_material(const Material& base, int i, int j, double tabs, double vn) {
+    if (tc_ > 0.0 && vn < cfg.tc_velocity &&
+        (tabs - dyn_[i].tlast < tc_ || (j >= 0 && tabs - dyn_[j].tlast < tc_))) {
+      const Material elastic{1.0, 0.0, base.xi};
+      if (base.e != elastic.e || base.mu != elastic.mu) ++stats.tc_activations;
+      return elastic;
+    }
+    return base;
+  }
+  static Vec3 embed(const Vec& a) {
+    Vec3 r = Vec3::Zero();
+    r.template head<D>() = a;
+    return r;
+  }
+  /// A frozen particle is an obstacle of infinite mass (velocity zero) for the rest of the step.
+  Body body(int i) const {
+    return dyn_[i].frozen ? Body{0.0, p_[i].r, 0.0} : Body{dyn_[i].inv_m, p_[i].r, dyn_[i].inv_i};
+  }
+  void count_collision(int i) {
+    ++dyn_[i].ncoll;
+    if (dyn_[i].frozen) return;  // its velocity did not change: the partners' predictions stay valid
+    ++p_[i].cnt;
+    stats.max_collisions_one_particle = std::max<long>(stats.max_collisions_one_particle, dyn_[i].ncoll);
+  }
+
+  void do_pair(int i, int j, double t) {
+    const Vec xi = pos(i, t);
+    Vec dx = pos(j, t) - xi;
+    min_image(dx);
+    const Vec3 n = embed(dx.normalized());
+    const double tabs = time + t;
+    const Material m = contact_material(cfg.particle, i, j, tabs, dx.normalized().dot(p_[i].v - p_[j].v));
+    Vec3 vi = embed(p_[i].v), vj = embed(p_[j].v);
+    const Impulse imp = collide(n, body(i), vi, dyn_[i].w, body(j), vj, dyn_[j].w, m);
+    const Vec xj = pos(j, t);
+    p_[i].v = vi.template head<D>();
+    p_[j].v = vj.template head<D>();
+    p_[i].x0 = xi - p_[i].v * t;
+    p_[j].x0 = xj - p_[j].v * t;
+    if (imp.sliding) ++stats.sliding_collisions;
+    count_collision(i);
+    count_collision(j);
+    p_[i].last = j;
+    p_[j].last = i;
+    dyn_[i].tlast = dyn_[j].tlast = tabs;
+    ++stats.pair_collisions;
+  }
+
+  void do_wall(int i, int w, double t) {
+    const Vec xi = pos(i, t);
+    const Vec3 n = embed(-walls_[w].n);
+    const double tabs = time + t;
+    const Material m = contact_material(walls_[w].m, i, -1, tabs, -walls_[w].n.dot(p_[i].v));
+    Vec3 vi = embed(p_[i].v), v2 = Vec3::Zero(), w2 = Vec3::Zero();
+    const Impulse imp = collide(n, body(i), vi, dyn_[i].w, Body::wall(), v2, w2, m);
+    p_[i].v = vi.template head<D>();
+    p_[i].x0 = xi - p_[i].v * t;
+    if (imp.sliding) ++stats.sliding_collisions;
+    count_collision(i);
+    p_[i].last = wall_code(w);
+    dyn_[i].tlast = tabs;
+    ++stats.wall_collisions;
+  }
+
+  /// Per-particle cap: the particle has had max_collisions_per_particle collisions in this step.
+  /// It is brought to rest and acts as an obstacle of infinite mass until the end of the step
+  /// (a resting contact that a hard-sphere model can only resolve by a collision sequence).
+  bool freeze_if_capped(int i, double t) {
+    if (dyn_[i].frozen || dyn_[i].ncoll < cfg.max_collisions_per_particle) return false;
+    const Vec xi = pos(i, t);
+    p_[i].v = Vec::Zero();
+    p_[i].x0 = xi;
+    dyn_[i].w = Vec3::Zero();
+    dyn_[i].frozen = true;
+    ++p_[i].cnt;
+    p_[i].last = kNoPartner;  // its velocity changed: the last partner may run into it again
+    ++stats.frozen_particles;
+    return true;
+  }
+
+  /// Total cap: ends the step at time t with a warning.
+  bool total_cap_reached(double t, long events) {
+    const long cap_total = cfg.max_events_per_particle * std::max<long>(n_, 10);
+    if (events < cap_total) return false;
+    stats.cap_reached = true;
+    ++stats.cap_hits;
+    ++total_caps;
+    std::ostringstream s;
+    s << "lecosim collision: per-step cap reached at t = " << t << " s of dt = " << horizon_
+      << " s after " << stats.pair_collisions + stats.wall_collisions << " collisions and " << events
+      << " events (max_events_per_particle = " << cfg.max_events_per_particle << " x " << std::max<long>(n_, 10)
+      << " particles); " << stats.frozen_particles << " particles were brought to rest by "
+      << "max_collisions_per_particle = " << cfg.max_collisions_per_particle
+      << ". The rest of the step is skipped: positions held at t. Likely inelastic collapse: "
+         "raise tc or lower max_collisions_per_particle.";
+    warn(s.str());
+    return true;
+  }
+
+  /// Executes the event stored at particle i; returns false if it was stale (only recomputed).
+  /// Sets `capped` if a cap stops the step.
+  bool execute(int i, long events, bool& capped) {
+    const double t = ev_[i].ev_t;
+    switch (ev_[i].kind) {
+      case kPair: {
+        const int j = ev_[i].partner;
+        if (p_[j].cnt != ev_[i].pc) {
+          ++stats.stale_events;
+          recompute(i, t);
+          return false;
+        }
+        if (total_cap_reached(t, events)) {
+          capped = true;
+          return true;
+        }
+        const bool froze_i = freeze_if_capped(i, t);
+        const bool froze_j = freeze_if_capped(j, t);
+        if (!froze_i && !froze_j) do_pair(i, j, t);  // else re-predict: one partner is static now
+        recompute(i, t);
+        recompute(j, t);
+        if (cfg.scheduler == Scheduler::EventQueue) heap_update(j);
+        return true;
+      }
+      case kWall: {
+        if (total_cap_reached(t, events)) {
+          capped = true;
+          return true;
+        }
+        if (!freeze_if_capped(i, t)) do_wall(i, ev_[i].partner, t);
+        recompute(i, t);
+        return true;
+      }
+      case kExit: {
+        if (total_cap_reached(t, events)) {
+          capped = true;
+          return true;
+        }
+        ++stats.list_updates;
+        const long rebuilds = stats.full_rebuilds;
+        rebuild_list(i, t);
+        if (stats.full_rebuilds != rebuilds) {
+          for (int k = 0; k < n_; ++k) recompute(k, t);  // lists were widened: refresh everybody
+          if (cfg.scheduler == Scheduler::EventQueue) {
+            for (int k = 0; k < n_; ++k) heap_update(k);
+          }
+        } else {
+          recompute(i, t);
+        }
+        return true;
+      }
+      default:
+        ev_[i].ev_t = kInf;
+        return false;
+    }
+  }
+
+  double run_queue(double dt) {
+    long events = 0;
+    while (!heap_.empty()) {
+      const int i = heap_.front().id;
+      const double t = ev_[i].ev_t;
+      if (!(t <= dt)) break;
+      // The next event is most likely one of the root's children: start loading their data now,
+      // it arrives while this event executes (events are scattered in memory by nature).
+      const int last_child = std::min(static_cast<int>(heap_.size()) - 1, kArity);
+      for (int c = 1; c <= last_child; ++c) {
+        const int id = heap_[c].id;
+        __builtin_prefetch(&ev_[id]);
+        __builtin_prefetch(&p_[id]);
+        __builtin_prefetch(&nbr_[static_cast<std::size_t>(id) * cap_]);
+      }
+      bool capped = false;
+      const bool done = execute(i, events, capped);
+      if (capped) return t;
+      if (done) ++events;
+      heap_update(i);
+    }
+    return dt;
+  }
+
+  double run_reference(double dt) {
+    long events = 0;
+    double t = 0.0;
+    for (;;) {
+      // As in the paper: after every event, the next event of every particle is recomputed.
+      for (int k = 0; k < n_; ++k) recompute(k, t);
+      int first = -1;
+      for (int k = 0; k < n_; ++k) {
+        if (ev_[k].ev_t <= dt && (first < 0 || ev_[k].ev_t < ev_[first].ev_t)) first = k;
+      }
+      if (first < 0) return dt;
+      t = ev_[first].ev_t;
+      bool capped = false;
+      if (execute(first, events, capped) && !capped) ++events;
+      if (capped) return t;
+    }
+  }
+
+  // ---------------------------------------------------------------- output
+  void write_back(const ParticleArrays& p, double t_end) {
+    double ket = 0.0, ker = 0.0;
+    long escapes = 0;
+    for (int i = 0; i < n_; ++i) {
+      Vec x = pos(i, t_end);
+      for (const WallD& wl : walls_) {
+        if ((x - wl.p).dot(wl.n) < 0.0) ++escapes;
+      }
+      if (any_periodic_ && !cfg.wrap_positions) x -= link_[i].shift;  // the caller keeps its images
+      for (int k = 0; k < D; ++k) {
+        if (periodic_[k] && cfg.wrap_positions) {
+          if (x[k] < lo_[k]) x[k] += len_[k];
+          else if (x[k] >= hi_[k]) x[k] -= len_[k];
+        }
+        p.x[3 * i + k] = x[k];
+        p.v[3 * i + k] = p_[i].v[k];
+      }
+      if constexpr (D == 2) {
+        p.omega[3 * i + 2] = dyn_[i].w.z();
+        ker += 0.5 * (0.4 * dyn_[i].mass * p_[i].r * p_[i].r) * dyn_[i].w.z() * dyn_[i].w.z();
+      } else {
+        for (int k = 0; k < 3; ++k) p.omega[3 * i + k] = dyn_[i].w[k];
+        ker += 0.5 * (0.4 * dyn_[i].mass * p_[i].r * p_[i].r) * dyn_[i].w.squaredNorm();
+      }
+      ket += 0.5 * dyn_[i].mass * p_[i].v.squaredNorm();
+    }
+    stats.collisions = stats.pair_collisions + stats.wall_collisions;
+    stats.ke_translational = ket;
+    stats.ke_rotational = ker;
+    stats.escapes = escapes;
+    if (escapes > 0) {
+      warn("lecosim collision: " + std::to_string(escapes) +
+           " particle(s) found behind a wall after the step (escapes); this is a bug, please report it");
+    }
+  }
+
+  // ---------------------------------------------------------------- state
+  std::vector<WallD> walls_;
+  double lo_[D]{}, hi_[D]{}, len_[D]{};
+  bool periodic_[D]{};
+  bool any_periodic_ = false;
+  double tc_ = 0.0;
+  long freeze_steps_ = 0, next_freeze_warning_ = 1;
+
+  int n_ = 0;
+  bool lists_valid_ = false;
+  std::vector<Hot> p_;    // read for every neighbour in a prediction
+  std::vector<Ev> ev_;
+  std::vector<Dyn> dyn_;
+  std::vector<Link> link_;  // list centre and cell membership
+  std::vector<int> nbr_;  // neighbour lists, stride cap_
+  int cap_ = 0;
+  double skin_ = 0.0, h2_ = 0.0, horizon_ = 0.0;
+  // cell grid of the list centres (doubly linked lists per cell)
+  int nc_[D]{};
+  double inv_cw_[D]{};
+  std::vector<int> head_;
+  std::vector<HeapEntry> heap_;
+  std::vector<int> hpos_;  // position of each particle in the heap, -1 if absent (compact: sifts touch it)
+  std::vector<int> moved_;
+};
+
+void validate_config(const EngineConfig& c) {
+  const Domain& d = c.domain;
+  if (d.dimension != 2 && d.dimension != 3) throw ParameterError("domain.dimension", d.dimension, "2 or 3");
+  for (int k = 0; k < d.dimension; ++k) {
+    const std::string axis(1, "xyz"[k]);
+    if (!std::isfinite(d.lo[k]) || !std::isfinite(d.hi[k]) || !(d.hi[k] > d.lo[k])) {
+      throw ParameterError("domain.hi." + axis, d.hi[k], "> domain.lo." + axis + " = " + std::to_string(d.lo[k]));
+    }
+    for (int s = 0; s < 2; ++s) {
+      if (d.periodic[k] && d.face_wall[2 * k + s]) {
+        throw ParameterError(std::string("domain.face_wall[") + kFaceNames[2 * k + s] + "]", "true",
+                             "false on the periodic direction " + axis);
+      }
+    }
+  }
+  validate(c.particle, "particle.");
+  validate(c.wall, "wall.");
+  int nwalls = 0;
+  for (int f = 0; f < 2 * d.dimension; ++f) nwalls += d.face_wall[f] ? 1 : 0;
+  if (nwalls + c.planes.size() > 64) {
+    throw ParameterError("planes.size()", static_cast<double>(c.planes.size()), "<= 64 - number of face walls");
+  }
+  for (std::size_t p = 0; p < c.planes.size(); ++p) {
+    const std::string pre = "planes[" + std::to_string(p) + "].";
+    validate(c.planes[p].material, pre.c_str());
+    const Vec3& nn = c.planes[p].normal;
+    if (!nn.allFinite() || !(nn.head(d.dimension).norm() > 0.0)) {
+      throw ParameterError(pre + "normal", nn.norm(), "a finite non-zero vector (in the motion plane in 2D)");
+    }
+    if (d.dimension == 2 && nn.z() != 0.0) throw ParameterError(pre + "normal.z", nn.z(), "0 in dimension 2");
+    for (int k = 0; k < d.dimension; ++k) {
+      if (d.periodic[k] && nn[k] != 0.0) {
+        throw ParameterError(pre + "normal." + std::string(1, "xyz"[k]), nn[k], "0 along a periodic direction");
+      }
+    }
+    if (!c.planes[p].point.allFinite()) throw ParameterError(pre + "point", c.planes[p].point.norm(), "finite");
+  }
+  if (!(c.skin > 0.0 && c.skin <= 2.0)) throw ParameterError("skin", c.skin, "in (0, 2] (fraction of the largest diameter)");
+  if (!(c.tc >= 0.0) || !std::isfinite(c.tc)) throw ParameterError("tc", c.tc, ">= 0 and finite (0 disables the TC model)");
+  if (!(c.tc_velocity > 0.0)) throw ParameterError("tc_velocity", c.tc_velocity, "> 0 (m/s; infinity: the plain TC model)");
+  if (c.max_collisions_per_particle < 1) {
+    throw ParameterError("max_collisions_per_particle", static_cast<double>(c.max_collisions_per_particle), ">= 1");
+  }
+  if (c.max_events_per_particle < 1) {
+    throw ParameterError("max_events_per_particle", static_cast<double>(c.max_events_per_particle), ">= 1");
+  }
+  check_range("overlap_tolerance", c.overlap_tolerance, 0.0, 0.5);
+}
+
+}  // namespace
+
+// ------------------------------------------------------------------------------------------------
+Engine::Engine(EngineConfig config) {
+  validate_config(config);
+  if (config.domain.dimension == 2) impl_ = std::make_unique<EngineD<2>>(std::move(config));
+  else impl_ = std::make_unique<EngineD<3>>(std::move(config));
+}
+Engine::~Engine() = default;
+Engine::Engine(Engine&&) noexcept = default;
+Engine& Engine::operator=(Engine&&) noexcept = default;
+
+const StepStats& Engine::step(double dt, const ParticleArrays& particles) { return impl_->step(dt, particles); }
+const StepStats& Engine::last() const noexcept { return impl_->stats; }
+long Engine::total_collisions() const noexcept { return impl_->total_collisions; }
+long Engine::total_escapes() const noexcept { return impl_->total_escapes; }
+long Engine::total_tc_activations() const noexcept { return impl_->total_tc; }
+long Engine::total_cap_hits() const noexcept { return impl_->total_caps; }
+long Engine::total_frozen() const noexcept { return impl_->total_frozen; }
+double Engine::time() const noexcept { return impl_->time; }
+const EngineConfig& Engine::config() const noexcept { return impl_->cfg; }
+void Engine::invalidate() { impl_->invalidate(); }
+
+}  // namespace lecosim::collision

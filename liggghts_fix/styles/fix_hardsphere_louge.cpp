@@ -1,0 +1,356 @@
+/* ----------------------------------------------------------------------
+   lecosim - fix hardsphere/louge: see fix_hardsphere_louge.h and
+   docs/fix_hardsphere_louge.md. The fix parses and validates its keywords,
+   checks the simulation in init(), and each step converts LIGGGHTS atoms to
+   flat arrays for lecosim::collision::Engine and back.
+------------------------------------------------------------------------- */
+
+#include "fix_hardsphere_louge.h"
+
+#include <mpi.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <sstream>
+#include <string>
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "group.h"
+#include "modify.h"
+#include "update.h"
+#include "lecosim/collision/error.hpp"
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+namespace col = lecosim::collision;
+
+namespace {
+
+const char *const kKeywords =
+    "e, mu, xi, wall_e, wall_mu, wall_xi, tc, skin, max_collisions, overlap (error|allow), "
+    "scheduler (queue|reference), plane (px py pz nx ny nz)";
+
+enum Output {
+  kCollisions = 0, kPairCollisions, kWallCollisions, kMaxOneParticle, kKeTrans, kKeRot,
+  kTcActivations, kCapHits, kEscapes, kListUpdates, kStepMs, kFrozen, kOutputs
+};
+
+}  // namespace
+
+/* ---------------------------------------------------------------------- */
+
+FixHardsphereLouge::FixHardsphereLouge(LAMMPS *lmp, int narg, char **arg) :
+  Fix(lmp, narg, arg)
+{
+  time_integrate = 1;
+  scalar_flag = 1;
+  vector_flag = 1;
+  size_vector = kOutputs;
+  global_freq = 1;
+  extscalar = 0;
+  extvector = 0;
+  for (int k = 0; k < 6; k++) box_signature[k] = 0.0;
+
+  config.particle = col::Material{0.9, 0.3, 0.33};
+  config.wall = col::Material{0.9, 0.3, 0.33};
+  std::vector<col::Plane> planes;
+
+  int iarg = 3;
+  while (iarg < narg) {
+    const char *key = arg[iarg];
+    const int nvalues = strcmp(key, "plane") == 0 ? 6 : 1;
+    if (iarg + nvalues >= narg) {
+      std::string msg = std::string("Fix hardsphere/louge keyword ") + key + " needs " +
+                        std::to_string(nvalues) + " value(s)";
+      error->all(FLERR, msg.c_str());
+    }
+    const char *val = arg[iarg + 1];
+    if (strcmp(key, "e") == 0) config.particle.e = parse_number(key, val);
+    else if (strcmp(key, "mu") == 0) config.particle.mu = parse_number(key, val);
+    else if (strcmp(key, "xi") == 0) config.particle.xi = parse_number(key, val);
+    else if (strcmp(key, "wall_e") == 0) config.wall.e = parse_number(key, val);
+    else if (strcmp(key, "wall_mu") == 0) config.wall.mu = parse_number(key, val);
+    else if (strcmp(key, "wall_xi") == 0) config.wall.xi = parse_number(key, val);
+    else if (strcmp(key, "tc") == 0) config.tc = parse_number(key, val);
+    else if (strcmp(key, "skin") == 0) config.skin = parse_number(key, val);
+    else if (strcmp(key, "max_collisions") == 0) {
+      const double v = parse_number(key, val);
+      if (!(v >= 1.0) || v != std::floor(v)) {
+        error->all(FLERR, (std::string("Fix hardsphere/louge max_collisions = ") + val +
+                           " is invalid: must be an integer >= 1").c_str());
+      }
+      config.max_collisions_per_particle = static_cast<long>(v);
+    } else if (strcmp(key, "overlap") == 0) {
+      if (strcmp(val, "error") == 0) config.overlap = col::OverlapPolicy::Error;
+      else if (strcmp(val, "allow") == 0) config.overlap = col::OverlapPolicy::Allow;
+      else error->all(FLERR, (std::string("Fix hardsphere/louge overlap = ") + val +
+                              " is invalid: must be error or allow").c_str());
+    } else if (strcmp(key, "scheduler") == 0) {
+      if (strcmp(val, "queue") == 0) config.scheduler = col::Scheduler::EventQueue;
+      else if (strcmp(val, "reference") == 0) config.scheduler = col::Scheduler::RecomputeAll;
+      else error->all(FLERR, (std::string("Fix hardsphere/louge scheduler = ") + val +
+                              " is invalid: must be queue or reference").c_str());
+    } else if (strcmp(key, "plane") == 0) {
+      col::Plane p;
+      for (int k = 0; k < 3; k++) {
+        p.point[k] = parse_number("plane point", arg[iarg + 1 + k]);
+        p.normal[k] = parse_number("plane normal", arg[iarg + 4 + k]);
+      }
+      p.name = "plane " + std::to_string(planes.size() + 1) + " of fix " + id;
+      planes.push_back(p);
+    } else {
+      error->all(FLERR, (std::string("Fix hardsphere/louge: unknown keyword ") + key +
+                         "; valid keywords are " + kKeywords).c_str());
+    }
+    iarg += 1 + nvalues;
+  }
+
+  // Walls given here carry the wall_* parameters.
+  for (col::Plane &p : planes) p.material = config.wall;
+  config.planes = planes;
+
+  // Validate now, with the keywords' names (the domain is checked in init()).
+  try {
+    col::validate(config.particle, "");
+    col::validate(config.wall, "wall_");
+    if (!(config.skin > 0.0 && config.skin <= 2.0))
+      throw col::ParameterError("skin", config.skin, "in (0, 2] (fraction of the largest diameter)");
+    if (!(config.tc >= 0.0) || !std::isfinite(config.tc))
+      throw col::ParameterError("tc", config.tc, ">= 0 (s; 0 disables the TC model)");
+  } catch (const col::ParameterError &e) {
+    error->all(FLERR, (std::string("Fix hardsphere/louge ") + e.what()).c_str());
+  }
+  config.warn = [this](const std::string &msg) { warnings.push_back(msg); };
+}
+
+/* ---------------------------------------------------------------------- */
+
+FixHardsphereLouge::~FixHardsphereLouge() {}
+
+/* ---------------------------------------------------------------------- */
+
+double FixHardsphereLouge::parse_number(const char *keyword, const char *value)
+{
+  char *end = NULL;
+  const double v = strtod(value, &end);
+  if (end == value || *end != '\0' || !std::isfinite(v)) {
+    error->all(FLERR, (std::string("Fix hardsphere/louge ") + keyword + " = " + value +
+                       " is invalid: must be a number").c_str());
+  }
+  return v;
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixHardsphereLouge::setmask()
+{
+  int mask = 0;
+  mask |= INITIAL_INTEGRATE;
+  return mask;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixHardsphereLouge::init()
+{
+  if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->density_flag)
+    error->all(FLERR, "Fix hardsphere/louge requires per-atom radius, density, rmass and omega "
+                      "(atom_style granular or sphere)");
+  if (comm->nprocs > 1) {
+    std::string msg = "Fix hardsphere/louge runs on one MPI process only (this run has " +
+                      std::to_string(comm->nprocs) +
+                      "): events across processes are not implemented yet; run serially";
+    error->all(FLERR, msg.c_str());
+  }
+  if (domain->triclinic) error->all(FLERR, "Fix hardsphere/louge requires an orthogonal box (not triclinic)");
+  check_integrators();
+  build_engine();
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixHardsphereLouge::check_integrators()
+{
+  const int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+  for (int f = 0; f < modify->nfix; f++) {
+    Fix *other = modify->fix[f];
+    if (other == this || !other->time_integrate) continue;
+    int shared = 0;
+    for (int i = 0; i < nlocal; i++) {
+      if ((mask[i] & groupbit) && (mask[i] & other->groupbit)) {
+        shared = 1;
+        break;
+      }
+    }
+    int any = 0;
+    MPI_Allreduce(&shared, &any, 1, MPI_INT, MPI_MAX, world);
+    if (any || other->igroup == igroup || other->igroup == 0 || igroup == 0) {
+      std::string msg = std::string("Fix hardsphere/louge: atoms of group ") + group->names[igroup] +
+                        " are also integrated by fix " + other->id + " (" + other->style +
+                        "); remove that fix: hardsphere/louge integrates its atoms itself";
+      error->all(FLERR, msg.c_str());
+    }
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixHardsphereLouge::build_engine()
+{
+  col::EngineConfig cfg = config;
+  cfg.wrap_positions = false;  // LIGGGHTS remaps atoms and their image flags itself (domain->pbc)
+  cfg.domain.dimension = domain->dimension;
+  bool open_face = false;
+  for (int k = 0; k < 3; k++) {
+    cfg.domain.lo[k] = domain->boxlo[k];
+    cfg.domain.hi[k] = domain->boxhi[k];
+    cfg.domain.periodic[k] = domain->periodicity[k] != 0;
+    for (int s = 0; s < 2; s++) {
+      const int b = domain->boundary[k][s];
+      const bool wall = (b == 1) && !(domain->dimension == 2 && k == 2);
+      cfg.domain.face_wall[2 * k + s] = wall;
+      if (b >= 2 && !(domain->dimension == 2 && k == 2)) open_face = true;
+    }
+  }
+  if (open_face && comm->me == 0)
+    error->warning(FLERR, "Fix hardsphere/louge: shrink-wrapped box faces (boundary s or m) are open, "
+                          "not walls; only boundary f faces and plane keywords are walls");
+  try {
+    engine.reset(new col::Engine(cfg));
+  } catch (const col::Error &e) {
+    error->all(FLERR, (std::string("Fix hardsphere/louge ") + e.what()).c_str());
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixHardsphereLouge::initial_integrate(int /*vflag*/)
+{
+  double **x = atom->x;
+  double **v = atom->v;
+  double **f = atom->f;
+  double **omega = atom->omega;
+  double **torque = atom->torque_flag ? atom->torque : NULL;
+  const double *radius = atom->radius;
+  const double *rmass = atom->rmass;
+  const double *density = atom->density;
+  const int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+  const double dt = update->dt;
+  const int dim = domain->dimension;
+
+  index.clear();
+  for (int i = 0; i < nlocal; i++)
+    if (mask[i] & groupbit) index.push_back(i);
+  const size_t n = index.size();
+  xbuf.resize(3 * n);
+  vbuf.resize(3 * n);
+  wbuf.resize(3 * n);
+  rbuf.resize(n);
+  mbuf.resize(n);
+
+  for (size_t a = 0; a < n; a++) {
+    const int i = index[a];
+    // The force kick, in LIGGGHTS' convention a = f / rmass: fix gravity and fix couple/gas
+    // produce forces consistent with rmass (also in 2D, where rmass is a disk mass).
+    const double dtm = dt / rmass[i];
+    for (int k = 0; k < dim; k++) v[i][k] += dtm * f[i][k];
+    if (torque) {
+      const double dti = dt / (0.4 * rmass[i] * radius[i] * radius[i]);
+      if (dim == 2) omega[i][2] += dti * torque[i][2];
+      else
+        for (int k = 0; k < 3; k++) omega[i][k] += dti * torque[i][k];
+    }
+    for (int k = 0; k < 3; k++) {
+      xbuf[3 * a + k] = x[i][k];
+      vbuf[3 * a + k] = v[i][k];
+      wbuf[3 * a + k] = omega[i][k];
+    }
+    rbuf[a] = radius[i];
+    // The collisions need the mass of the SPHERE, pi d^3 rho / 6, in 2D too.
+    mbuf[a] = col::sphere_mass(density[i], radius[i]);
+  }
+
+  col::ParticleArrays p;
+  p.n = n;
+  p.x = xbuf.data();
+  p.v = vbuf.data();
+  p.omega = wbuf.data();
+  p.radius = rbuf.data();
+  p.mass = mbuf.data();
+  try {
+    engine->step(dt, p);
+  } catch (const col::StateError &e) {
+    // Thrown before the step changed anything. Name the atoms by their IDs: the engine's indices
+    // are positions in this fix's buffers.
+    std::string msg = "Fix hardsphere/louge: ";
+    if (!e.particles().empty()) {
+      msg += e.particles().size() > 1 ? "atom IDs" : "atom ID";
+      for (size_t k = 0; k < e.particles().size(); k++)
+        msg += (k ? " and " : " ") + std::to_string(atom->tag[index[e.particles()[k]]]);
+      msg += ": ";
+    }
+    msg += e.what();
+    error->all(FLERR, msg.c_str());
+  } catch (const col::Error &e) {
+    error->all(FLERR, (std::string("Fix hardsphere/louge: ") + e.what()).c_str());
+  }
+  for (const std::string &w : warnings) error->warning(FLERR, ("Fix hardsphere/louge: " + w).c_str());
+  warnings.clear();
+
+  for (size_t a = 0; a < n; a++) {
+    const int i = index[a];
+    for (int k = 0; k < 3; k++) {
+      x[i][k] = xbuf[3 * a + k];
+      v[i][k] = vbuf[3 * a + k];
+      omega[i][k] = wbuf[3 * a + k];
+    }
+  }
+}
+
+/* ----------------------------------------------------------------------
+   thermo: f_ID = collisions in the last step
+------------------------------------------------------------------------- */
+
+double FixHardsphereLouge::compute_scalar()
+{
+  return engine ? static_cast<double>(engine->last().collisions) : 0.0;
+}
+
+/* ----------------------------------------------------------------------
+   thermo: f_ID[1..12], see docs/fix_hardsphere_louge.md
+------------------------------------------------------------------------- */
+
+double FixHardsphereLouge::compute_vector(int n)
+{
+  if (!engine) return 0.0;
+  const col::StepStats &s = engine->last();
+  switch (n) {
+    case kCollisions: return static_cast<double>(s.collisions);
+    case kPairCollisions: return static_cast<double>(s.pair_collisions);
+    case kWallCollisions: return static_cast<double>(s.wall_collisions);
+    case kMaxOneParticle: return static_cast<double>(s.max_collisions_one_particle);
+    case kKeTrans: return s.ke_translational;
+    case kKeRot: return s.ke_rotational;
+    case kTcActivations: return static_cast<double>(s.tc_activations);
+    case kCapHits: return static_cast<double>(engine->total_cap_hits());
+    case kEscapes: return static_cast<double>(engine->total_escapes());
+    case kListUpdates: return static_cast<double>(s.list_updates);
+    case kStepMs: return 1e3 * s.step_seconds;
+    case kFrozen: return static_cast<double>(s.frozen_particles);
+    default: return 0.0;
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixHardsphereLouge::memory_usage()
+{
+  return static_cast<double>((xbuf.capacity() + vbuf.capacity() + wbuf.capacity() + rbuf.capacity() +
+                              mbuf.capacity()) * sizeof(double) + index.capacity() * sizeof(int));
+}

@@ -1,0 +1,42 @@
+# Unit tests of the collision engine (liggghts_fix/collision); no LIGGGHTS needed.
+lecosim_add_gtest(test_collision_louge SOURCES test_louge.cpp LIBS lecosim_collision LABELS unit)
+lecosim_add_gtest(test_collision_engine SOURCES test_engine.cpp LIBS lecosim_collision LABELS unit)
+lecosim_add_gtest(test_collision_bad_input SOURCES test_bad_input.cpp LIBS lecosim_collision LABELS "unit;bad-input")
+lecosim_add_gtest(test_collision_stress SOURCES test_stress.cpp LIBS lecosim_collision LABELS "unit;stress")
+
+# fix hardsphere/louge in LIGGGHTS (the drop-in executable): physics against analytic values,
+# LIGGGHTS' own Hertz contact as a native baseline, and bad input that must fail naming the keyword.
+if(TARGET lecosim-liggghts)
+  set(_dir ${CMAKE_CURRENT_SOURCE_DIR}/liggghts)
+  set(_run ${CMAKE_CURRENT_BINARY_DIR}/liggghts_run)
+  file(MAKE_DIRECTORY ${_run})
+  function(_hs_test name regex labels)
+    add_test(NAME fix_hardsphere_louge.${name}
+             COMMAND $<TARGET_FILE:lecosim-liggghts> -var src ${_dir} -log none -in ${_dir}/in.${name}
+             WORKING_DIRECTORY ${_run})
+    set_tests_properties(fix_hardsphere_louge.${name} PROPERTIES
+      PASS_REGULAR_EXPRESSION "${regex}" LABELS "${labels}" TIMEOUT 120)
+  endfunction()
+  foreach(t headon headon3d headon_hertz oblique_wall periodic settle)
+    _hs_test(${t} "CHECK 1" integration)
+  endforeach()
+  _hs_test(bad_e "Fix hardsphere/louge e = 1.5 is invalid: must be in \\[0, 1\\]" bad-input)
+  _hs_test(bad_mu "Fix hardsphere/louge mu = -0.3 is invalid: must be >= 0" bad-input)
+  _hs_test(bad_xi "Fix hardsphere/louge wall_xi = 2 is invalid: must be in \\[-1, 1\\]" bad-input)
+  _hs_test(bad_tc "Fix hardsphere/louge tc = -1 is invalid: must be >= 0" bad-input)
+  _hs_test(bad_keyword "Fix hardsphere/louge: unknown keyword foo; valid keywords are e, mu, xi" bad-input)
+  _hs_test(bad_value "Fix hardsphere/louge e = abc is invalid: must be a number" bad-input)
+  _hs_test(missing_value "Fix hardsphere/louge keyword xi needs 1 value" bad-input)
+  _hs_test(bad_integrator "atoms of group all are also integrated by fix integr \\(nve/sphere\\)" bad-input)
+  _hs_test(bad_overlap "atom IDs 1 and 2: particles 0 and 1 overlap" bad-input)
+  if(MPIEXEC_EXECUTABLE)
+    add_test(NAME fix_hardsphere_louge.serial_only
+             COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 $<TARGET_FILE:lecosim-liggghts>
+                     -var src ${_dir} -log none -in ${_dir}/in.serial_only
+             WORKING_DIRECTORY ${_run})
+    set_tests_properties(fix_hardsphere_louge.serial_only PROPERTIES
+      PASS_REGULAR_EXPRESSION "Fix hardsphere/louge runs on one MPI process only \\(this run has 2\\)"
+      LABELS bad-input TIMEOUT 120
+      ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
+  endif()
+endif()

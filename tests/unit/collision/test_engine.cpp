@@ -1,0 +1,510 @@
+// The event-driven engine: scheduling, walls, periodicity, hard cases, diagnostics.
+#include <gtest/gtest.h>
+
+#include <numeric>
+#include <string>
+
+#include "lecosim/collision/engine.hpp"
+#include "lecosim/collision/error.hpp"
+#include "support.hpp"
+
+using namespace lecosim::collision;
+using lecosim::collision::test::System;
+using lecosim::collision::test::box;
+using lecosim::collision::test::lattice_gas;
+using lecosim::collision::test::periodic_box;
+
+namespace {
+EngineConfig config_for(const Domain& d, Material pp = Material{}, Material pw = Material{}) {
+  EngineConfig c;
+  c.domain = d;
+  c.particle = pp;
+  c.wall = pw;
+  c.warn = [](const std::string&) {};
+  return c;
+}
+const Material kElasticSmooth{1.0, 0.0, 0.0};
+}  // namespace
+
+TEST(CollisionPairTime, Eq23Roots) {
+  // head-on: gap closes at the relative speed
+  EXPECT_DOUBLE_EQ(pair_collision_time(Vec3(3, 0, 0), Vec3(-2, 0, 0), 1.0), 1.0);
+  // oblique: |r + v t| = s solved independently
+  const Vec3 r(2.0, 0.5, 0.0), v(-1.0, 0.0, 0.0);
+  const double t = pair_collision_time(r, v, 1.0);
+  EXPECT_NEAR((r + v * t).norm(), 1.0, 1e-14);
+  EXPECT_NEAR(t, 2.0 - std::sqrt(1.0 - 0.25), 1e-14);
+  EXPECT_TRUE(std::isinf(pair_collision_time(Vec3(3, 0, 0), Vec3(2, 0, 0), 1.0)));   // separating
+  EXPECT_TRUE(std::isinf(pair_collision_time(Vec3(3, 2, 0), Vec3(-1, 0, 0), 1.0)));  // miss
+  EXPECT_EQ(pair_collision_time(Vec3(1, 0, 0), Vec3(-1, 0, 0), 1.0), 0.0);          // touching, approaching
+  EXPECT_TRUE(std::isinf(pair_collision_time(Vec3(1, 0, 0), Vec3(0, 1, 0), 1.0)));   // touching, sliding past
+}
+
+TEST(CollisionEngine, HeadOnPairReboundRatioAndPositions) {
+  for (int dim : {2, 3}) {
+    const double e = 0.7, r = 1e-3, dt = 1e-3;
+    System s;
+    s.add(Vec3(0.01, 0.01, 0.01), Vec3(1.0, 0, 0), r);
+    s.add(Vec3(0.0135, 0.01, 0.01), Vec3(-0.5, 0, 0), r);
+    Engine eng(config_for(box(dim, 0.02, 0.02, 0.02, true), Material{e, 0.3, 0.33}));
+    eng.step(dt, s.arrays());
+    // independent: contact at t* = gap / closing speed, then the rebound with e, equal masses
+    const double tstar = (0.0035 - 2 * r) / 1.5;
+    const double vcm = 0.25, u1 = 0.75, u2 = -0.75;  // velocities relative to the centre of mass
+    const double v1 = vcm - e * u1, v2 = vcm - e * u2;
+    EXPECT_NEAR(s.v[0], v1, 1e-14);
+    EXPECT_NEAR(s.v[3], v2, 1e-14);
+    EXPECT_NEAR((s.v[3] - s.v[0]) / 1.5, e, 1e-13);
+    EXPECT_NEAR(s.x[0], 0.01 + 1.0 * tstar + v1 * (dt - tstar), 1e-15);
+    EXPECT_NEAR(s.x[3], 0.0135 - 0.5 * tstar + v2 * (dt - tstar), 1e-15);
+    EXPECT_EQ(eng.last().pair_collisions, 1);
+    EXPECT_EQ(eng.last().max_collisions_one_particle, 1);
+  }
+}
+
+TEST(CollisionEngine, ObliqueWallImpactStickingAndSliding) {
+  // 2D sphere hitting the floor at an angle: compare with Louge's sticking/sliding law evaluated here.
+  const double r = 7.725e-4, dt = 1e-3;
+  for (double angle_deg : {5.0, 20.0, 40.0, 60.0, 80.0}) {
+    const double a = angle_deg * M_PI / 180.0;  // angle from the normal
+    const Material mw{0.9, 0.3, 0.33};
+    System s;
+    s.add(Vec3(0.01, r + 1e-4, 0.0), Vec3(std::sin(a), -std::cos(a), 0.0), r);
+    EngineConfig c = config_for(box(2, 0.1, 0.1, 0, true), Material{}, mw);
+    Engine eng(c);
+    eng.step(dt, s.arrays());
+    // analytic: q = (sin a, -cos a); qn = cos a; qt = sin a; stick if (1+xi) qt / K <= mu (1+e) qn / M
+    const double qn = std::cos(a), qt = std::sin(a);
+    const bool stick = (1 + mw.xi) * qt / 3.5 <= mw.mu * (1 + mw.e) * qn;
+    const double dvt = stick ? -(1 + mw.xi) * qt / 3.5 : -mw.mu * (1 + mw.e) * qn;  // m dv_t = J_t
+    EXPECT_NEAR(s.v[1], mw.e * qn, 1e-13) << angle_deg;
+    EXPECT_NEAR(s.v[0], qt + dvt, 1e-13) << angle_deg;
+    // spin: I dw = R (n x J), n = -y, J_t along x -> w_z = -R J_t * (-1)... evaluate with the cross product
+    const double m = s.m[0], I = s.inertia(0);
+    const Vec3 J(m * dvt, m * (1 + mw.e) * qn, 0.0);
+    const Vec3 dw = r / I * Vec3(0, -1, 0).cross(J);
+    EXPECT_NEAR(s.w[2], dw.z(), 1e-9 * std::abs(dw.z())) << angle_deg;
+    EXPECT_EQ(eng.last().sliding_collisions, stick ? 0 : 1);
+  }
+}
+
+TEST(CollisionEngine, CornerHitReversesBothComponents) {
+  const double r = 1e-3, dt = 1e-2;
+  System s;
+  s.add(Vec3(0.005, 0.005, 0), Vec3(-1.0, -1.0, 0), r);  // aims exactly at the corner
+  Engine eng(config_for(box(2, 0.02, 0.02, 0, true), kElasticSmooth, kElasticSmooth));
+  eng.step(dt, s.arrays());
+  EXPECT_NEAR(s.v[0], 1.0, 1e-14);
+  EXPECT_NEAR(s.v[1], 1.0, 1e-14);
+  EXPECT_EQ(eng.last().wall_collisions, 2);
+  // unfolded straight line: x(t) = |0.005 - r - t| + r
+  EXPECT_NEAR(s.x[0], r + std::abs(0.005 - r - dt), 1e-15);
+  EXPECT_EQ(eng.total_escapes(), 0);
+}
+
+TEST(CollisionEngine, FastParticleCrossesManyCellsAndBouncesManyTimes) {
+  // one step, speed 100 box lengths per step: reflection law by unfolding, never escapes
+  const double r = 1e-3, L = 0.01, dt = 1e-2, v = 100.0;
+  System s;
+  s.add(Vec3(0.003, 0.005, 0), Vec3(v, 0.37 * v, 0), r);
+  EngineConfig c = config_for(box(2, L, L, 0, true), kElasticSmooth, kElasticSmooth);
+  c.max_collisions_per_particle = 100000;
+  Engine eng(c);
+  eng.step(dt, s.arrays());
+  auto fold = [&](double x0, double vel) {  // free path of length vel*dt in [r, L-r] with mirrors
+    const double w = L - 2 * r;
+    double u = std::fmod(x0 - r + vel * dt, 2 * w);
+    if (u < 0) u += 2 * w;
+    return r + (u <= w ? u : 2 * w - u);
+  };
+  EXPECT_NEAR(s.x[0], fold(0.003, v), 1e-12);
+  EXPECT_NEAR(s.x[1], fold(0.005, 0.37 * v), 1e-12);
+  EXPECT_GT(eng.last().wall_collisions, 100);
+  EXPECT_EQ(eng.last().escapes, 0);
+}
+
+TEST(CollisionEngine, FastParticleFindsDistantPartner) {
+  // a particle moving 40 diameters in a step hits a particle far away in another cell
+  const double r = 5e-4, dt = 1e-3;
+  System s;
+  s.add(Vec3(0.002, 0.01, 0), Vec3(40.0, 0, 0), r);
+  s.add(Vec3(0.03, 0.01, 0), Vec3(0, 0, 0), r);
+  Engine eng(config_for(box(2, 0.05, 0.02, 0, true), kElasticSmooth, kElasticSmooth));
+  eng.step(dt, s.arrays());
+  const double tstar = (0.028 - 2 * r) / 40.0;
+  EXPECT_NEAR(s.v[0], 0.0, 1e-14);
+  EXPECT_NEAR(s.v[3], 40.0, 1e-14);
+  EXPECT_NEAR(s.x[3], 0.03 + 40.0 * (dt - tstar), 1e-14);
+  EXPECT_GT(eng.last().list_updates, 10);
+}
+
+TEST(CollisionEngine, TouchingParticles) {
+  const double r = 1e-3, dt = 1e-3;
+  {  // touching, at rest: nothing happens
+    System s;
+    s.add(Vec3(0.01, 0.01, 0), Vec3::Zero(), r);
+    s.add(Vec3(0.01 + 2 * r, 0.01, 0), Vec3::Zero(), r);
+    Engine eng(config_for(box(2, 0.02, 0.02, 0, true)));
+    eng.step(dt, s.arrays());
+    EXPECT_EQ(eng.last().collisions, 0);
+  }
+  {  // touching and approaching: collision at t = 0 (elastic: velocities exchange)
+    System s;
+    s.add(Vec3(0.01, 0.01, 0), Vec3(0.1, 0, 0), r);
+    s.add(Vec3(0.01 + 2 * r, 0.01, 0), Vec3::Zero(), r);
+    Engine eng(config_for(box(2, 0.02, 0.02, 0, true), kElasticSmooth));
+    eng.step(dt, s.arrays());
+    EXPECT_EQ(eng.last().pair_collisions, 1);
+    EXPECT_NEAR(s.v[0], 0.0, 1e-15);
+    EXPECT_NEAR(s.x[3], 0.01 + 2 * r + 0.1 * dt, 1e-15);
+  }
+  {  // touching the wall and moving into it
+    System s;
+    s.add(Vec3(r, 0.01, 0), Vec3(-0.2, 0, 0), r);
+    Engine eng(config_for(box(2, 0.02, 0.02, 0, true), Material{}, Material{0.5, 0.3, 0.33}));
+    eng.step(dt, s.arrays());
+    EXPECT_NEAR(s.v[0], 0.1, 1e-15);
+    EXPECT_EQ(eng.last().wall_collisions, 1);
+  }
+}
+
+TEST(CollisionEngine, ElasticSmoothGasConservesEnergyOverLongRun) {
+  // e = 1, mu = 0 in a walled box: > 1e5 collisions, energy constant to round-off
+  for (int dim : {2, 3}) {
+    const double r = 5e-4;
+    const Domain d = dim == 2 ? box(2, 0.02, 0.02, 0, true) : box(3, 0.012, 0.012, 0.012, true);
+    System s = lattice_gas(d, r, 2.6 * r, 0.5, 11, 100.0);
+    EngineConfig c = config_for(d, kElasticSmooth, kElasticSmooth);
+    Engine eng(c);
+    const double e0 = s.ke_trans(dim), r0 = s.ke_rot(dim);
+    long total = 0;
+    while (total < 100000) {
+      eng.step(1e-4, s.arrays());
+      total += eng.last().collisions;
+      ASSERT_FALSE(eng.last().cap_reached);
+    }
+    EXPECT_NEAR(s.ke_trans(dim) / e0, 1.0, 1e-10) << "dim " << dim;
+    EXPECT_NEAR(eng.last().ke_translational / e0, 1.0, 1e-10);
+    EXPECT_NEAR(s.ke_rot(dim), r0, 1e-12 * r0);  // smooth: spins untouched
+    EXPECT_EQ(eng.total_escapes(), 0);
+    EXPECT_GT(s.min_gap(d), -1e-9 * r);
+    EXPECT_EQ(eng.total_tc_activations(), 0);
+  }
+}
+
+TEST(CollisionEngine, PeriodicDissipativeGasConservesMomentumAndLosesEnergy) {
+  for (int dim : {2, 3}) {
+    const double r = 5e-4;
+    const Domain d = dim == 2 ? periodic_box(2, 0.02, 0.02, 0) : periodic_box(3, 0.01, 0.01, 0.01);
+    System s = lattice_gas(d, r, 2.4 * r, 0.3, 5, 200.0);
+    EngineConfig c = config_for(d, Material{0.8, 0.4, 0.3});
+    c.tc = 0.0;
+    Engine eng(c);
+    const Vec3 p0 = s.momentum();
+    const double pscale = std::sqrt(2 * s.ke_trans(dim) * std::accumulate(s.m.begin(), s.m.end(), 0.0));
+    double e_prev = s.ke_trans(dim) + s.ke_rot(dim);
+    long collisions = 0;
+    for (int k = 0; k < 100; ++k) {
+      eng.step(1e-4, s.arrays());
+      collisions += eng.last().collisions;
+      const double e = s.ke_trans(dim) + s.ke_rot(dim);
+      EXPECT_LE(e, e_prev * (1 + 1e-13));
+      e_prev = e;
+      EXPECT_NEAR(eng.last().ke_translational + eng.last().ke_rotational, e, 1e-12 * e);
+    }
+    EXPECT_GT(collisions, 1000);
+    EXPECT_LT((s.momentum() - p0).norm(), 1e-12 * pscale);
+    EXPECT_GT(s.min_gap(d), -1e-9 * r);
+    for (std::size_t i = 0; i < s.n(); ++i)  // positions are wrapped into the box
+      for (int k = 0; k < dim; ++k) {
+        EXPECT_GE(s.x[3 * i + k], d.lo[k]);
+        EXPECT_LT(s.x[3 * i + k], d.hi[k]);
+      }
+  }
+}
+
+TEST(CollisionEngine, FreeClusterConservesAngularMomentum) {
+  // no walls, no periodicity: a spinning cluster collides; total L about the origin is conserved
+  const double r = 5e-4;
+  Domain d = box(3, 0.1, 0.1, 0.1, false);
+  Domain inner = box(3, 0.01, 0.01, 0.01, false);
+  System s = lattice_gas(inner, r, 2.3 * r, 0.5, 21, 300.0);
+  for (double& xk : s.x) xk += 0.045;
+  EngineConfig c = config_for(d, Material{0.7, 0.5, 0.2});
+  Engine eng(c);
+  const Vec3 l0 = s.angular_momentum(), p0 = s.momentum();
+  long collisions = 0;
+  for (int k = 0; k < 10; ++k) {
+    eng.step(2e-4, s.arrays());
+    collisions += eng.last().collisions;
+  }
+  EXPECT_GT(collisions, 200);
+  EXPECT_LT((s.angular_momentum() - l0).norm(), 1e-11 * (l0.norm() + 0.1 * p0.norm()) + 1e-14);
+  EXPECT_LT((s.momentum() - p0).norm(), 1e-11 * (p0.norm() + 1e-9));
+}
+
+TEST(CollisionEngine, ReferenceSchemeGivesSameResult) {
+  for (int dim : {2, 3}) {
+    const double r = 5e-4;
+    const Domain d = dim == 2 ? box(2, 0.012, 0.01, 0, true) : box(3, 0.006, 0.006, 0.006, true);
+    System a = lattice_gas(d, r, 2.3 * r, 0.6, 77, 100.0);
+    System b = a;
+    EngineConfig ca = config_for(d, Material{0.9, 0.3, 0.33}, Material{0.8, 0.2, 0.1});
+    EngineConfig cb = ca;
+    cb.scheduler = Scheduler::RecomputeAll;
+    Engine ea(ca), eb(cb);
+    long ncoll = 0;
+    for (int k = 0; k < 40; ++k) {
+      for (System* s : {&a, &b})
+        for (std::size_t i = 0; i < s->n(); ++i) s->v[3 * i + 1] -= 9.81 * 1e-4;  // the caller's kick
+      ea.step(1e-4, a.arrays());
+      eb.step(1e-4, b.arrays());
+      EXPECT_EQ(ea.last().collisions, eb.last().collisions);
+      ncoll += ea.last().collisions;
+    }
+    EXPECT_GT(ncoll, 200);
+    for (std::size_t i = 0; i < a.x.size(); ++i) {
+      EXPECT_NEAR(a.x[i], b.x[i], 1e-12);
+      EXPECT_NEAR(a.v[i], b.v[i], 1e-9);
+      EXPECT_NEAR(a.w[i], b.w[i], 1e-5);
+    }
+  }
+}
+
+TEST(CollisionEngine, DiagnosticsMatchIndependentSums) {
+  const double r = 5e-4;
+  const Domain d = box(2, 0.01, 0.01, 0, true);
+  System s = lattice_gas(d, r, 2.3 * r, 0.5, 3, 100.0);
+  Engine eng(config_for(d));
+  eng.step(1e-3, s.arrays());
+  const StepStats& st = eng.last();
+  EXPECT_NEAR(st.ke_translational, s.ke_trans(2), 1e-14 * s.ke_trans(2));
+  EXPECT_NEAR(st.ke_rotational, s.ke_rot(2), 1e-14 * s.ke_rot(2));
+  EXPECT_EQ(st.collisions, st.pair_collisions + st.wall_collisions);
+  EXPECT_GT(st.collisions, 0);
+  EXPECT_GE(st.max_collisions_one_particle, 1);
+  EXPECT_EQ(st.time_reached, 1e-3);
+  EXPECT_GT(st.rebuild_seconds, 0.0);
+  EXPECT_GE(st.step_seconds, st.rebuild_seconds);
+  EXPECT_EQ(eng.total_collisions(), st.collisions);
+}
+
+TEST(CollisionEngine, TwoDimensionsLeavesZUntouched) {
+  const double r = 5e-4;
+  const Domain d = box(2, 0.01, 0.01, 0, true);
+  System s = lattice_gas(d, r, 2.3 * r, 0.5, 8, 100.0);
+  for (std::size_t i = 0; i < s.n(); ++i) {
+    s.x[3 * i + 2] = 0.123;
+    s.v[3 * i + 2] = 7.0;  // ignored: centres move in the x-y plane
+    s.w[3 * i] = 5.0;      // ignored: spin about z only
+  }
+  Engine eng(config_for(d));
+  for (int k = 0; k < 5; ++k) eng.step(1e-3, s.arrays());
+  EXPECT_GT(eng.total_collisions(), 10);
+  for (std::size_t i = 0; i < s.n(); ++i) {
+    EXPECT_EQ(s.x[3 * i + 2], 0.123);
+    EXPECT_EQ(s.v[3 * i + 2], 7.0);
+    EXPECT_EQ(s.w[3 * i], 5.0);
+  }
+}
+
+TEST(CollisionEngine, PeriodicPairCollidesAcrossTheBoundary) {
+  const double r = 1e-3, L = 0.02, dt = 1e-3;
+  System s;
+  s.add(Vec3(0.0015, 0.01, 0), Vec3(-1.0, 0, 0), r);
+  s.add(Vec3(L - 0.0015, 0.01, 0), Vec3(1.0, 0, 0), r);
+  Domain d = box(2, L, L, 0, true);
+  d.periodic[0] = true;
+  d.face_wall[0] = d.face_wall[1] = false;
+  Engine eng(config_for(d, kElasticSmooth));
+  eng.step(dt, s.arrays());
+  // gap 3e-3 - 2r = 1e-3 closes at 2 m/s: t* = 5e-4, then they bounce back
+  EXPECT_EQ(eng.last().pair_collisions, 1);
+  EXPECT_NEAR(s.v[0], 1.0, 1e-15);
+  EXPECT_NEAR(s.x[0], 0.0015 - 5e-4 + 5e-4, 1e-15);
+}
+
+TEST(CollisionEngine, UnwrappedPositionsOnRequest) {
+  // a particle crossing a periodic boundary: wrapped by default, continuous with wrap_positions off
+  const double r = 1e-3, L = 0.02, dt = 1e-3;
+  Domain d = periodic_box(2, L, L, 0);
+  for (bool wrap : {true, false}) {
+    System s;
+    s.add(Vec3(L - 0.0002, 0.01, 0), Vec3(1.0, 0, 0), r);
+    EngineConfig c = config_for(d);
+    c.wrap_positions = wrap;
+    Engine eng(c);
+    for (int k = 0; k < 10; ++k) eng.step(dt, s.arrays());  // 10 mm: several list rebuilds
+    const double unwrapped = L - 0.0002 + 10 * dt;
+    EXPECT_NEAR(s.x[0], wrap ? unwrapped - L : unwrapped, 1e-14) << wrap;
+  }
+}
+
+TEST(CollisionEngine, ArbitraryPlaneWall) {
+  // an inclined plane through (0, 0.01) with inward normal (1, 1)/sqrt2: head-on hit reverses v
+  const double r = 1e-3, dt = 1e-2;
+  EngineConfig c = config_for(box(2, 0.05, 0.05, 0, true));
+  Plane p;
+  p.point = Vec3(0.0, 0.01, 0.0);
+  p.normal = Vec3(1.0, 1.0, 0.0);
+  p.material = Material{0.5, 0.0, 0.0};
+  p.name = "ramp";
+  c.planes.push_back(p);
+  System s;
+  const Vec3 nrm = Vec3(1, 1, 0).normalized();
+  const Vec3 x0 = Vec3(0.005, 0.005, 0) + (r + 0.002) * nrm;  // (0.005, 0.005) is on the plane
+  s.add(x0, -nrm, r);
+  Engine eng2(c);
+  eng2.step(dt, s.arrays());
+  EXPECT_NEAR(s.vi(0).dot(nrm), 0.5, 1e-14);
+  EXPECT_NEAR((s.xi(0) - x0).dot(nrm), -0.002 + 0.5 * (dt - 0.002), 1e-14);
+  EXPECT_EQ(eng2.last().wall_collisions, 1);
+}
+
+TEST(CollisionEngine, OverlapAtStartIsAnErrorNamingThePair) {
+  const double r = 1e-3;
+  System s;
+  s.add(Vec3(0.005, 0.005, 0), Vec3::Zero(), r);
+  s.add(Vec3(0.012, 0.005, 0), Vec3::Zero(), r);
+  s.add(Vec3(0.0135, 0.0055, 0), Vec3::Zero(), r);
+  Engine eng(config_for(box(2, 0.02, 0.02, 0, true)));
+  try {
+    eng.step(1e-3, s.arrays());
+    FAIL() << "expected StateError";
+  } catch (const StateError& e) {
+    EXPECT_NE(std::string(e.what()).find("particles 1 and 2 overlap"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(s.x[3], 0.012);  // the caller's arrays are untouched
+}
+
+TEST(CollisionEngine, OverlapPolicyAllowLetsApproachingOverlapCollide) {
+  const double r = 1e-3;
+  System s;
+  s.add(Vec3(0.010, 0.01, 0), Vec3(0.1, 0, 0), r);
+  s.add(Vec3(0.0115, 0.01, 0), Vec3(-0.1, 0, 0), r);  // overlap 0.5 mm, approaching
+  EngineConfig c = config_for(box(2, 0.02, 0.02, 0, true), kElasticSmooth);
+  c.overlap = OverlapPolicy::Allow;
+  Engine eng(c);
+  eng.step(1e-3, s.arrays());
+  EXPECT_EQ(eng.last().pair_collisions, 1);
+  EXPECT_NEAR(s.v[0], -0.1, 1e-15);
+  EXPECT_NEAR(s.v[3], 0.1, 1e-15);
+}
+
+TEST(CollisionEngine, ParticleBehindOrInWallIsAnError) {
+  System s;
+  s.add(Vec3(0.0005, 0.01, 0), Vec3::Zero(), 1e-3);
+  Engine eng(config_for(box(2, 0.02, 0.02, 0, true)));
+  EXPECT_THROW(eng.step(1e-3, s.arrays()), StateError);
+  System t;
+  t.add(Vec3(-0.001, 0.01, 0), Vec3::Zero(), 1e-3);
+  EngineConfig c = config_for(box(2, 0.02, 0.02, 0, true));
+  c.overlap = OverlapPolicy::Allow;
+  Engine eng2(c);
+  try {
+    eng2.step(1e-3, t.arrays());
+    FAIL();
+  } catch (const StateError& e) {
+    EXPECT_NE(std::string(e.what()).find("behind box face xlo"), std::string::npos) << e.what();
+  }
+}
+
+TEST(CollisionEngine, InelasticCollapseIsStoppedByTcModel) {
+  // a vertical stack resting on the floor under gravity with e = 0.3: the textbook collapse setup
+  const double r = 5e-4, g = 9.81, dt = 1e-4;
+  const Domain d = box(2, 0.004, 0.05, 0, true);
+  auto make = []() {
+    System s;
+    for (int k = 0; k < 20; ++k) s.add(Vec3(0.002, 5e-4 + 1e-3 * k, 0), Vec3::Zero(), 5e-4);
+    return s;
+  };
+  {
+    System s = make();
+    EngineConfig c = config_for(d, Material{0.3, 0.3, 0.33}, Material{0.3, 0.3, 0.33});
+    Engine eng(c);
+    for (int k = 0; k < 200; ++k) {
+      for (std::size_t i = 0; i < s.n(); ++i) s.v[3 * i + 1] -= g * dt;
+      eng.step(dt, s.arrays());
+      ASSERT_FALSE(eng.last().cap_reached) << "step " << k;
+    }
+    EXPECT_GT(eng.total_tc_activations(), 0);
+    EXPECT_GT(s.min_gap(d), -1e-9 * r);
+    EXPECT_EQ(eng.total_escapes(), 0);
+    // the stack has stayed a stack at rest: kinetic energy tiny against m g r
+    EXPECT_LT(s.ke_trans(2) / s.n(), s.m[0] * g * r * 1e-2);
+  }
+  {  // without TC the per-particle cap brings the chattering particles to rest, without overlap
+    System s = make();
+    EngineConfig c = config_for(d, Material{0.3, 0.3, 0.33}, Material{0.3, 0.3, 0.33});
+    c.tc = 0.0;
+    c.max_collisions_per_particle = 50;
+    std::string message;
+    c.warn = [&](const std::string& m) { message = m; };
+    Engine eng(c);
+    for (int k = 0; k < 200; ++k) {
+      for (std::size_t i = 0; i < s.n(); ++i) s.v[3 * i + 1] -= g * dt;
+      eng.step(dt, s.arrays());
+      ASSERT_FALSE(eng.last().cap_reached);
+      ASSERT_EQ(eng.last().time_reached, dt);
+      ASSERT_LE(eng.last().max_collisions_one_particle, 50 + 50);  // frozen ones are still hit
+    }
+    EXPECT_GT(eng.total_frozen(), 0);
+    EXPECT_NE(message.find("max_collisions_per_particle = 50"), std::string::npos) << message;
+    EXPECT_GT(s.min_gap(d), -1e-9 * r);
+    EXPECT_EQ(eng.total_escapes(), 0);
+  }
+  {  // the total cap ends the step with a warning instead of hanging
+    System s = make();
+    EngineConfig c = config_for(d, Material{0.3, 0.3, 0.33}, Material{0.3, 0.3, 0.33});
+    c.tc = 0.0;
+    c.max_events_per_particle = 2;  // 2 x max(20, 10) = 40 events
+    std::string message;
+    c.warn = [&](const std::string& m) { message = m; };
+    Engine eng(c);
+    bool capped = false;
+    for (int k = 0; k < 50 && !capped; ++k) {
+      for (std::size_t i = 0; i < s.n(); ++i) s.v[3 * i + 1] -= g * dt;
+      eng.step(dt, s.arrays());
+      capped = eng.last().cap_reached;
+    }
+    ASSERT_TRUE(capped);
+    EXPECT_LT(eng.last().time_reached, dt);
+    EXPECT_NE(message.find("max_events_per_particle = 2 x 20"), std::string::npos) << message;
+    EXPECT_EQ(eng.total_cap_hits(), 1);
+    EXPECT_GT(s.min_gap(d), -1e-9 * r);
+  }
+}
+
+TEST(CollisionEngine, ReorderedParticlesAreDetected) {
+  // the caller permutes its arrays between steps (as LIGGGHTS' atom sorting does): same physics
+  const double r = 5e-4;
+  const Domain d = box(2, 0.01, 0.01, 0, true);
+  System a = lattice_gas(d, r, 2.3 * r, 0.5, 4, 100.0);
+  EngineConfig c = config_for(d);
+  c.tc = 0.0;
+  Engine ea(c);
+  ea.step(1e-3, a.arrays());
+  System b;  // reversed copy
+  for (std::size_t i = a.n(); i-- > 0;) b.add(a.xi(i), a.vi(i), a.r[i], 1150.0, a.wi(i));
+  ea.step(1e-3, b.arrays());  // same engine, permuted input
+  Engine fresh(c);
+  fresh.step(1e-3, a.arrays());
+  const std::size_t n = a.n();
+  for (std::size_t i = 0; i < n; ++i)
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_NEAR(b.x[3 * (n - 1 - i) + k], a.x[3 * i + k], 1e-12);
+      EXPECT_NEAR(b.v[3 * (n - 1 - i) + k], a.v[3 * i + k], 1e-9);
+    }
+}
+
+TEST(CollisionEngine, ParticleCountChangeIsHandled) {
+  const double r = 5e-4;
+  const Domain d = box(2, 0.01, 0.01, 0, true);
+  System s = lattice_gas(d, r, 2.3 * r, 0.5, 4, 0.0);
+  Engine eng(config_for(d));
+  eng.step(1e-3, s.arrays());
+  s.add(Vec3(0.0099, 0.0099, 0), Vec3(0.1, 0.1, 0), 5e-5);  // inserted in the free corner
+  eng.step(1e-3, s.arrays());
+  EXPECT_EQ(eng.last().full_rebuilds, 1);
+  EXPECT_EQ(eng.total_escapes(), 0);
+}
