@@ -9,7 +9,6 @@ and mass conservation (outflow = inflow).
 usage: check_channel.py SOLVER CASE_TEMPLATE WORKDIR
 """
 import os
-import shutil
 import sys
 
 import numpy as np
@@ -21,8 +20,7 @@ import foamcase  # noqa: E402
 def main():
     solver, template, work = sys.argv[1:4]
     case = os.path.join(work, "foam_channel")
-    shutil.rmtree(case, ignore_errors=True)
-    shutil.copytree(template, case)
+    foamcase.copy_case(template, case)
 
     foamcase.run(["blockMesh"], case, "log.blockMesh")
     foamcase.run([solver], case, "log.lecosimFoam")

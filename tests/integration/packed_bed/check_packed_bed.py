@@ -17,7 +17,6 @@ usage: check_packed_bed.py SOLVER CASE_TEMPLATE WORKDIR
 """
 import math
 import os
-import shutil
 import sys
 
 import numpy as np
@@ -77,14 +76,7 @@ def ergun_gradient(eps, U):
 
 
 def run_case(solver, template, case, law, strategy, U):
-    shutil.rmtree(case, ignore_errors=True)
-    shutil.copytree(template, case)
-    for root, _, files in os.walk(case):
-        for f in files:
-            path = os.path.join(root, f)
-            text = open(path).read()
-            text = text.replace("@U@", repr(U)).replace("@DRAG@", law).replace("@STRATEGY@", strategy)
-            open(path, "w").write(text)
+    foamcase.copy_case(template, case, {"@U@": repr(U), "@DRAG@": law, "@STRATEGY@": strategy})
     foamcase.run(["blockMesh"], case, "log.blockMesh")
     foamcase.run([solver], case, "log.lecosimFoam")
     t = foamcase.latest_time(case)

@@ -1,9 +1,23 @@
 """Small readers for the OpenFOAM ASCII files the integration tests check (no OpenFOAM python needed)."""
 import os
 import re
+import shutil
 import subprocess
 
 import numpy as np
+
+
+def copy_case(template, case, substitutions=None):
+    """A fresh copy of a case template with every @KEY@ placeholder replaced: {"@U@": "0.9", ...}."""
+    shutil.rmtree(case, ignore_errors=True)
+    shutil.copytree(template, case)
+    for root, _, files in os.walk(case):
+        for f in files:
+            path = os.path.join(root, f)
+            text = open(path).read()
+            for key, value in (substitutions or {}).items():
+                text = text.replace(key, value)
+            open(path, "w").write(text)
 
 
 def read_dict_scalar(path, key):

@@ -11,7 +11,6 @@ usage: check_settling.py SOLVER CASE_TEMPLATE WORKDIR
 """
 import math
 import os
-import shutil
 import sys
 
 import numpy as np
@@ -40,11 +39,7 @@ def terminal_velocity():
 def main():
     solver, template, work = sys.argv[1:4]
     case = os.path.join(work, "settling")
-    shutil.rmtree(case, ignore_errors=True)
-    shutil.copytree(template, case)
-    path = os.path.join(case, "constant", "couplingProperties")
-    text = open(path).read().replace("@DRAG@", "WenYu")
-    open(path, "w").write(text)
+    foamcase.copy_case(template, case, {"@DRAG@": "WenYu"})
     foamcase.run(["blockMesh"], case, "log.blockMesh")
     foamcase.run([solver], case, "log.lecosimFoam")
     d = np.genfromtxt(os.path.join(case, "postProcessing", "lecosim", "bed.csv"), delimiter=",", names=True)

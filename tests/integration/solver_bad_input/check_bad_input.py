@@ -8,7 +8,6 @@ usage: check_bad_input.py SOLVER PACKED_BED_TEMPLATE WORKDIR
 """
 import os
 import re
-import shutil
 import subprocess
 import sys
 
@@ -45,15 +44,7 @@ def main():
     failures = []
     for name, path, (old, new), pattern in CASES:
         case = os.path.join(work, re.sub(r"\W+", "_", name))
-        shutil.rmtree(case, ignore_errors=True)
-        shutil.copytree(template, case)
-        for root, _, files in os.walk(case):
-            for f in files:
-                p = os.path.join(root, f)
-                text = open(p).read()
-                for k, v in SUBSTITUTE.items():
-                    text = text.replace(k, v)
-                open(p, "w").write(text)
+        foamcase.copy_case(template, case, SUBSTITUTE)
         p = os.path.join(case, path)
         text = open(p).read()
         if old not in text:
