@@ -5,6 +5,7 @@
 #include "bedMonitor.H"
 #include "particleCoupling.H"
 #include "IFstream.H"
+#include "lecosim/coupler/grid.hpp"
 
 #include <iomanip>
 #include <sstream>
@@ -49,11 +50,11 @@ Foam::bedMonitor::bedMonitor
 
     // Rows of the uniform mesh (cell = i + nx j): x-spacing from cell 0, rows along y
     const boundBox& bb = mesh.bounds();
-    const boundBox cell0(mesh.points(), mesh.cellPoints()[0], false);
-    nx_ = label(std::lround(bb.span().x()/cell0.span().x()));
-    ny_ = mesh.nCells()/nx_;
-    y0_ = bb.min().y();
-    dy_ = bb.span().y()/ny_;
+    const lecosim::coupler::UniformGrid grid(uniformGridOfMesh(mesh));
+    nx_ = label(grid.cells()[0]);
+    ny_ = label(grid.cells()[1]);
+    y0_ = grid.origin().y();
+    dy_ = grid.spacing().y();
     if (nx_*ny_ != mesh.nCells() || outletPatch_ < 0)
     {
         FatalErrorInFunction

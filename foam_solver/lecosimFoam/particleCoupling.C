@@ -21,10 +21,11 @@ double seconds(wallClock::time_point t0)
     return std::chrono::duration<double>(wallClock::now() - t0).count();
 }
 
-// The uniform Cartesian grid the mesh must be; lecosim's coupler then checks cell by cell.
-lecosim::coupler::UniformGrid gridOfMesh(const Foam::fvMesh& mesh)
+} // namespace
+
+
+lecosim::coupler::UniformGrid Foam::uniformGridOfMesh(const fvMesh& mesh)
 {
-    using namespace Foam;
     const boundBox& bb = mesh.bounds();
     const boundBox cell0(mesh.points(), mesh.cellPoints()[0], false);
     const vector spacing = cell0.span();
@@ -42,8 +43,6 @@ lecosim::coupler::UniformGrid gridOfMesh(const Foam::fvMesh& mesh)
         cells
     );
 }
-
-} // namespace
 
 
 Foam::particleCoupling::particleCoupling
@@ -112,7 +111,7 @@ Foam::particleCoupling::particleCoupling
 
     try
     {
-        exchange_.reset(new lecosim::coupler::Exchange(gridOfMesh(mesh), config));
+        exchange_.reset(new lecosim::coupler::Exchange(uniformGridOfMesh(mesh), config));
     }
     catch (const std::exception& e)
     {

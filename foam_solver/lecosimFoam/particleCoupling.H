@@ -45,11 +45,15 @@ namespace lecosim
 {
     class MpiOwner;
     class LiggghtsSession;
-    namespace coupler { class Exchange; }
+    namespace coupler { class Exchange; class UniformGrid; }
 }
 
 namespace Foam
 {
+
+//- The uniform Cartesian grid a mesh would be: its bounding box cut into cells of the size of
+//  cell 0 (the coupler then checks every cell centre against it)
+lecosim::coupler::UniformGrid uniformGridOfMesh(const fvMesh& mesh);
 
 class particleCoupling
 {
