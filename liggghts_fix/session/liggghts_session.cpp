@@ -8,6 +8,7 @@
 #include "atom.h"
 #include "domain.h"
 #include "fix_couple_gas.h"
+#include "lecosim/coupler/geometry.hpp"
 #include "input.h"
 #include "lammps.h"
 #include "lecosim_styles.h"
@@ -129,7 +130,7 @@ std::array<double, 2> LiggghtsSession::kineticEnergies() const {
   double local[2] = {0.0, 0.0};
   for (int i = 0; i < n; ++i) {
     const double r = atom->radius[i];
-    const double m = atom->density[i] * 4.0 / 3.0 * M_PI * r * r * r;  // the sphere's mass
+    const double m = atom->density[i] * coupler::sphereVolume(2.0 * r);  // the sphere's mass
     const double *v = atom->v[i];
     const double *w = atom->omega[i];
     local[0] += 0.5 * m * (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);

@@ -4,6 +4,8 @@
 
 #include "fix_couple_gas.h"
 
+#include "lecosim/coupler/geometry.hpp"
+
 #include <cmath>
 #include <cstring>
 
@@ -70,8 +72,7 @@ void FixCoupleGas::setup(int vflag)
 double FixCoupleGas::mass_scale(int i) const
 {
   if (domain->dimension != 2) return 1.0;
-  const double r = atom->radius[i];
-  return atom->rmass[i] / (atom->density[i] * 4.0 / 3.0 * M_PI * r * r * r);
+  return atom->rmass[i] / (atom->density[i] * lecosim::coupler::sphereVolume(2.0 * atom->radius[i]));
 }
 
 void FixCoupleGas::set_gas_force(const double *force)
