@@ -1,3 +1,3 @@
 openfoam_add_application(lecosimFoam
-  SOURCES lecosimFoam.C particleCoupling.C bedMonitor.C
+  SOURCES lecosimFoam.C particleCoupling.C bedMonitor.C sparseCholesky.C
   LIBS    lecosim::liggghts lecosim::coupler)

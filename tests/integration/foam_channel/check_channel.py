@@ -4,11 +4,16 @@ and checks the developed flow against plane-Poiseuille flow between the side wal
 
     u(x) = 6 Ubar x (W - x) / W^2,   dp/dy = -12 mu Ubar / W^2 + rho g_y,
 
-and mass conservation (outflow = inflow).
+and mass conservation (outflow = inflow); once with OpenFOAM's PCG for p and once with lecosimFoam's
+direct sparseCholesky, which must solve exactly (final residual at round-off, one solve per
+corrector) and agree with PCG to its tolerance.
 
-usage: check_channel.py SOLVER CASE_TEMPLATE WORKDIR
+usage: check_channel.py SOLVER CASE_TEMPLATE WORKDIR [P_SOLVERS]
+P_SOLVERS: comma-separated pressure solvers to run, default PCG,sparseCholesky (both are compared
+when both run)
 """
 import os
+import re
 import sys
 
 import numpy as np
@@ -17,10 +22,12 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 import foamcase  # noqa: E402
 
 
-def main():
-    solver, template, work = sys.argv[1:4]
-    case = os.path.join(work, "foam_channel")
-    foamcase.copy_case(template, case)
+def run_channel(solver, template, work, p_solver, failures):
+    """Runs the channel with the given pressure solver and checks it against the analytic flow.
+    Returns U, p of the last time."""
+    print("--- pressure solver %s" % p_solver)
+    case = os.path.join(work, "foam_channel-" + p_solver)
+    foamcase.copy_case(template, case, {"@P_SOLVER@": p_solver})
 
     foamcase.run(["blockMesh"], case, "log.blockMesh")
     foamcase.run([solver], case, "log.lecosimFoam")
@@ -43,14 +50,12 @@ def main():
     x = (np.arange(nx) + 0.5) * dx
     y = (np.arange(ny) + 0.5) * dy
 
-    failures = []
-
     def check(name, got, want, rtol):
         err = abs(got - want) / abs(want)
         status = "ok" if err <= rtol else "FAIL"
         print("%-40s got %+.6e  want %+.6e  rel.err %.2e (tol %.1e) %s" % (name, got, want, err, rtol, status))
         if err > rtol:
-            failures.append(name)
+            failures.append("%s (%s)" % (name, p_solver))
 
     # Developed region: from 0.4 H up to 0.8 H (entrance length ~ (0.6 + 0.06 Re) W ~ 0.06 m here).
     rows = (y > 0.4 * H) & (y < 0.8 * H)
@@ -70,8 +75,44 @@ def main():
     check("mean velocity in the top row", U[-1, :, 1].mean(), Ubar, 1e-6)
 
     if not np.all(np.isfinite(U)) or not np.all(np.isfinite(p)):
-        failures.append("non-finite values in U or p")
-    return foamcase.finish(failures, "plane-Poiseuille checks passed")
+        failures.append("non-finite values in U or p (%s)" % p_solver)
+
+    if p_solver == "sparseCholesky":
+        # A direct solve: one per corrector, its residual at round-off
+        log = open(os.path.join(case, "log.lecosimFoam")).read()
+        solves = re.findall(r"^sparseCholesky:  Solving for p, Initial residual = (\S+), "
+                            r"Final residual = (\S+), No Iterations (\d+)", log, re.M)
+        if not solves:
+            failures.append("no 'sparseCholesky:  Solving for p' lines in the log")
+        else:
+            final = max(float(f) for i, f, n in solves if int(n) > 0)
+            iterations = set(int(n) for i, f, n in solves)
+            print("sparseCholesky: %d pressure solves, largest final residual %.2e, iterations %s"
+                  % (len(solves), final, sorted(iterations)))
+            # The final residual is recomputed from the solution (PCG reports its recursive one), so
+            # it carries the round-off of A p with p ~ 1e5 Pa absolute against the few Pa that vary
+            roundoff = 1e4 * np.finfo(float).eps * np.max(np.abs(p)) / (np.max(p) - np.min(p))
+            print("round-off level of the residual: %.2e" % roundoff)
+            if final > roundoff or not iterations <= {0, 1}:
+                failures.append("sparseCholesky is not exact: final residual %.2e (round-off %.2e), iterations %s"
+                                % (final, roundoff, sorted(iterations)))
+    return U, p
+
+
+def main():
+    solver, template, work = sys.argv[1:4]
+    p_solvers = (sys.argv[4] if len(sys.argv) > 4 else "PCG,sparseCholesky").split(",")
+    failures = []
+    fields = {name: run_channel(solver, template, work, name, failures) for name in p_solvers}
+    if "PCG" in fields and "sparseCholesky" in fields:
+        # The two pressure solvers agree to PCG's tolerance (1e-10, relTol 0.01 on the first corrector)
+        (U_pcg, p_pcg), (U_direct, p_direct) = fields["PCG"], fields["sparseCholesky"]
+        dU = np.max(np.abs(U_direct - U_pcg)) / np.max(np.abs(U_pcg))
+        dp = np.max(np.abs(p_direct - p_pcg)) / np.max(np.abs(p_pcg - p_pcg.mean()))
+        print("sparseCholesky against PCG: largest difference in U %.2e of max |U|, in p %.2e of the p range" % (dU, dp))
+        if not (dU < 1e-6 and dp < 1e-6):
+            failures.append("sparseCholesky and PCG disagree: U %.2e, p %.2e" % (dU, dp))
+    return foamcase.finish(failures, "plane-Poiseuille checks passed (pressure solvers: %s)" % ", ".join(p_solvers))
 
 
 if __name__ == "__main__":

@@ -11,9 +11,9 @@ on two ranks. Checks, with values derived here:
   outlet flux (read from the reconstructed phi) equals the superficial inflow U W depth, on one
   rank and on two;
 * one rank and two agree: the two runs solve the same equations, but the linear solvers stop at
-  a residual tolerance (p: 1e-6, U: 1e-9, system/fvSolution) and their preconditioners differ
-  between one mesh and two sub-meshes, so each step's fields differ by about the tolerance, not
-  by round-off. Over the first 10 ms (100 gas steps, before the collisions of the falling bed
+  a residual tolerance on two ranks (p: PCG to 1e-6, U: 1e-9, system/fvSolution; one rank solves
+  p exactly with sparseCholesky), so each step's fields differ by about the tolerance, not by
+  round-off. Over the first 10 ms (100 gas steps, before the collisions of the falling bed
   amplify any difference: the bed is chaotic) the pressures, the pressure drop, the kinetic
   energy and the bed height agree to REL_EARLY = 100 steps x 1e-6 = 1e-4, relative;
 * a parallel run continues from its written time: the particles from <case>/<T/2>/liggghts.restart
@@ -28,7 +28,8 @@ on two ranks. Checks, with values derived here:
 * bad --np values are refused with a message naming the value and what would be valid;
 * the gas alone on two ranks (particles off): tests/integration/foam_channel's plane-Poiseuille
   checks (the analytic profile and pressure gradient, outflow = inflow), run by that test's own
-  script on its own case, with the solver decomposed onto two ranks by a small wrapper.
+  script on its own case, with the solver decomposed onto two ranks by a small wrapper (PCG);
+  the serial sparseCholesky pressure solver is refused on two ranks with a message.
 
 usage: check_parallel.py RUN_SCRIPT WORKDIR
 """
@@ -106,14 +107,25 @@ def gas_alone_on_two_ranks(work):
     mpi_environment()
     channel = os.path.join(HERE, "..", "foam_channel")
     p = run([sys.executable, os.path.join(channel, "check_channel.py"), wrapper, os.path.join(channel, "case"),
-             os.path.join(work, "channel-np2")], expect_ok=False)
+             os.path.join(work, "channel-np2"), "PCG"], expect_ok=False)
     print("gas alone on two ranks (foam_channel):\n  " + "\n  ".join(p.stdout.strip().splitlines()[-5:]))
-    log = os.path.join(work, "channel-np2", "foam_channel", "log.lecosimFoam")
+    case = os.path.join(work, "channel-np2", "foam_channel-PCG")
+    log = os.path.join(case, "log.lecosimFoam")
     if p.returncode != 0:
         return ["the empty column on two ranks fails foam_channel's checks"]
     if not os.path.exists(log) or "Finalising parallel run" not in open(log).read():
         return ["the empty column did not run in parallel"]
-    return []
+    # sparseCholesky factorises one serial mesh: on two ranks it must stop, naming the
+    # processor patch and what to use instead
+    direct = os.path.join(work, "channel-np2-sparseCholesky")
+    foamcase.copy_case(os.path.join(channel, "case"), direct, {"@P_SOLVER@": "sparseCholesky"})
+    foamcase.run(["blockMesh"], direct, "log.blockMesh")
+    p = subprocess.run([wrapper], cwd=direct, env=foamcase.openfoam_env(), stdout=subprocess.PIPE,
+                       stderr=subprocess.STDOUT, universal_newlines=True)
+    wanted = "cannot take the coupled boundary procBoundary0to1"
+    ok = p.returncode != 0 and wanted in p.stdout and "Use solver PCG" in p.stdout
+    print("%-4s sparseCholesky on two ranks refused: %s" % ("ok" if ok else "FAIL", wanted))
+    return [] if ok else ["sparseCholesky on two ranks was not refused with '%s ... Use solver PCG'" % wanted]
 
 
 def main():
