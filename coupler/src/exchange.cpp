@@ -40,6 +40,10 @@ Span<const ScalarParameter> scalarParameters() {
   return {table, std::size(table)};
 }
 
+double diameterOf(const ParticlesView& p, std::size_t i) {
+  return p.radius.empty() ? p.diameter[i] : 2.0 * p.radius[i];
+}
+
 void requireFinite(Span<const double> field, const char* keyword) {
   for (std::size_t n = 0; n < field.size(); ++n)
     if (!std::isfinite(field[n]))
@@ -112,6 +116,7 @@ Exchange::Exchange(UniformGrid grid, ExchangeConfig config, ExchangeModels model
   cellState_.resize(cells);
   cellSource_.resize(cells);
   batch_ = std::make_unique<Batch>();
+  sharedStencils_ = config_.solidsAveraging == config_.interpolation;
 }
 
 std::size_t Exchange::checkParticles(const ParticlesView& p) const {
@@ -147,7 +152,7 @@ double Exchange::checkedDiameter(const ParticlesView& p, std::size_t i) const {
                      formatVector(top.data()) + " m" +
                      (grid_.is2D() ? " (z is not checked on a 2D grid)" : ""));
   }
-  const double d = p.radius.empty() ? p.diameter[i] : 2.0 * p.radius[i];
+  const double d = diameterOf(p, i);
   if (!(d > 0.0 && d <= maxDiameter_))
     requireRange("diameter of particle " + std::to_string(i), d, 0.0, maxDiameter_, "m",
                  Bound::open);  // message names the smallest cell spacing as the upper limit
@@ -158,10 +163,17 @@ void Exchange::computeGasFraction(const ParticlesView& particles) {
   const std::size_t n = checkParticles(particles);
   const bool planar = grid_.is2D();
   std::fill(cellSolids_.begin(), cellSolids_.end(), SolidsSum{});
-  Stencil stencil;
+  if (sharedStencils_) {
+    stencils_.resize(n);
+    stencilDiameters_.resize(n);
+    stencilPositions_.assign(particles.position.begin(), particles.position.begin() + 3 * n);
+  }
+  Stencil local;
   for (std::size_t i = 0; i < n; ++i) {
     const double d = checkedDiameter(particles, i);
+    Stencil& stencil = sharedStencils_ ? stencils_[i] : local;
     models_.solidsAveraging->weights(grid_, particles.position.data() + 3 * i, stencil);
+    if (sharedStencils_) stencilDiameters_[i] = d;
     const double area = planar ? discArea(d) : 0.0;
     const double volume = sphereVolume(d);
     for (int k = 0; k < stencil.size; ++k) {
@@ -226,10 +238,17 @@ void Exchange::computeForces(const ParticlesView& particles, const GasFieldsView
     const std::size_t count = std::min(Batch::size, n - first);
     for (std::size_t b = 0; b < count; ++b) {
       const std::size_t i = first + b;
-      const double d = checkedDiameter(particles, i);
       const double* x = particles.position.data() + 3 * i;
-      Stencil& stencil = batch.stencil[b];
-      models_.interpolation->weights(grid_, x, stencil);
+      double d = diameterOf(particles, i);
+      if (sharedStencils_ && std::equal(x, x + 3, stencilPositions_.data() + 3 * i) &&
+          d == stencilDiameters_[i]) {
+        batch.weights[b] = &stencils_[i];
+      } else {
+        d = checkedDiameter(particles, i);
+        models_.interpolation->weights(grid_, x, batch.stencil[b]);
+        batch.weights[b] = &batch.stencil[b];
+      }
+      const Stencil& stencil = *batch.weights[b];
       // gas properties at the particle: area-weighted averaging (Fig. 1)
       Vector gasVelocity = Vector::Zero(), pressureGradient = Vector::Zero();
       double eps = 0.0;
@@ -241,6 +260,7 @@ void Exchange::computeForces(const ParticlesView& particles, const GasFieldsView
         eps += w * state.gasFraction;
       }
       const double volume = sphereVolume(d);
+      batch.volume[b] = volume;
       // eq. (1): - V_p grad P (+ V_p div tau); off, pressureGradient stays exactly zero
       Vector otherForce = -volume * pressureGradient;
       if (shear)
@@ -253,7 +273,7 @@ void Exchange::computeForces(const ParticlesView& particles, const GasFieldsView
     }
     for (std::size_t b = 0; b < count; ++b) {
       const std::size_t i = first + b;
-      const double volume = sphereVolume(batch.drag[b].diameter);
+      const double volume = batch.volume[b];
       const double K = volume * models_.drag->betaOverSolidsFraction(batch.drag[b]);
       const Vector force = K * batch.slip[b] + batch.otherForce[b];  // eq. (1) without gravity
       const ConstMap v(particles.velocity.data() + 3 * i);
@@ -265,7 +285,7 @@ void Exchange::computeForces(const ParticlesView& particles, const GasFieldsView
       Eigen::Map<Vector>(particleForce_.data() + 3 * i) = force;
       dragCoefficient_[i] = K;
       // the drag reaction to the gas, with the interpolation's weights (eq. 22's last term)
-      const Stencil& stencil = batch.stencil[b];
+      const Stencil& stencil = *batch.weights[b];
       for (int k = 0; k < stencil.size; ++k) {
         CellSource& source = cellSource_[stencil.cell[k]];
         const double wK = stencil.weight[k] * K;

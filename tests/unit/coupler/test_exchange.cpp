@@ -203,6 +203,33 @@ TEST(Exchange, ZeroSlipLeavesOnlyThePressureGradientForce) {
   EXPECT_NEAR(e.totalMomentumSource(uniform(g, u)).norm(), 0.0, 1e-15);
 }
 
+TEST(Exchange, ForcesSeeTheParticlesWhereComputeForcesIsGivenThem) {
+  // computeForces reuses computeGasFraction's weights only for a particle that has not moved. Each
+  // particle is moved by 0.37 cell in x between the two calls and given the gas velocity of a
+  // field linear in x at its new place: bilinear interpolation is exact there, so the slip and
+  // the drag vanish at the new place, and would be K b 0.37 dx at the old one.
+  const UniformGrid g = testing::paperGrid();
+  const double dx = g.spacing().x(), b = 40.0;  // du_y/dx [1/s]
+  const auto gas = cellField(g, [&](const Eigen::Vector3d& x) { return Eigen::Vector3d(0.0, 0.2 + b * x.x(), 0.0); });
+  Particles before, after;
+  for (int i = 0; i < 60; ++i) {
+    const double x = (1.0 + 0.1 * (i % 50)) * dx, y = (2.0 + 0.7 * i) * g.spacing().y();
+    const double moved = x + 0.37 * dx;
+    before.add({x, y, 0.0}, Eigen::Vector3d::Zero(), dP);
+    after.add({moved, y, 0.0}, {0.0, 0.2 + b * moved, 0.0}, dP);
+  }
+  Exchange e(g, configWith("A", "areaWeighted"));  // one scheme both ways: the weights are shared
+  e.computeGasFraction(before.view());
+  e.computeForces(after.view(), {gas, uniform(g, Eigen::Vector3d::Zero()), {}});
+  for (std::size_t i = 0; i < after.size(); ++i) {
+    const double stale = e.particleDragCoefficient()[i] * b * 0.37 * dx;
+    EXPECT_LT(Eigen::Map<const Eigen::Vector3d>(e.particleForce().data() + 3 * i).norm(), 1e-9 * stale) << i;
+  }
+  // and a particle moved out of the grid in between is still refused
+  after.position[1] = g.upper().y() + dx;
+  EXPECT_THROW(e.computeForces(after.view(), {gas, uniform(g, Eigen::Vector3d::Zero()), {}}), InputError);
+}
+
 TEST(Exchange, ShearForceOnlyWhenSwitchedOn) {
   const UniformGrid g = testing::paperGrid();
   const Particles p = randomParticles(g, 50, dP);

@@ -186,7 +186,9 @@ class Exchange {
   // per batch of particles in computeForces (fixed size, about 16 kB, not per particle)
   struct Batch {
     static constexpr std::size_t size = 64;
-    std::array<Stencil, size> stencil;
+    std::array<Stencil, size> stencil;        // the interpolation's, when not shared
+    std::array<const Stencil*, size> weights;  // the stencil used: shared, or the one above
+    std::array<double, size> volume;           // V_i
     std::array<Eigen::Vector3d, size> slip;        // u_g(x_i) - v_i
     std::array<Eigen::Vector3d, size> otherForce;  // - V_i grad P (+ V_i div tau)
     std::array<DragInput, size> drag;
@@ -195,6 +197,13 @@ class Exchange {
   std::size_t clampedCellCount_ = 0;
   static constexpr std::size_t notCounted = std::size_t(-1);
   std::size_t countedParticles_ = notCounted;  // particles of the last step 1
+  // per particle, from step 1 when the solids averaging and the interpolation are one scheme:
+  // step 3 then reuses the weights of each particle that is where step 1 saw it (the usual case:
+  // both steps see the particles of one instant), which also passed step 1's checks
+  bool sharedStencils_ = false;
+  std::vector<Stencil> stencils_;
+  std::vector<double> stencilPositions_;  // 3 per particle
+  std::vector<double> stencilDiameters_;
   // per particle
   std::vector<double> particleForce_;
   std::vector<double> dragCoefficient_;
