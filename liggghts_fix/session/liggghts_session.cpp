@@ -1,6 +1,7 @@
 // lecosim - see liggghts_session.h
 #include "liggghts_session.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <vector>
@@ -34,9 +35,49 @@ MpiOwner::~MpiOwner() {
   if (initialisedHere_ && !finalised) MPI_Finalize();
 }
 
+namespace {
+
+// The local atoms' storage indices in the order of their atom IDs, placed by ID (O(N + largest
+// ID)); by a sort when the IDs are sparse. Without atom IDs (atom_modify id no) storage order.
+void sortById(const LAMMPS_NS::Atom &atom, std::vector<int> &order, std::vector<int> &slot) {
+  const int n = atom.nlocal;
+  order.resize(static_cast<std::size_t>(n));
+  const int *tag = atom.tag;
+  const int largest = atom.tag_enable && n ? *std::max_element(tag, tag + n) : 0;
+  if (!atom.tag_enable || n == 0 || largest > 4 * n + 1024) {
+    for (int i = 0; i < n; ++i) order[i] = i;
+    if (atom.tag_enable)
+      std::sort(order.begin(), order.end(), [tag](int a, int b) { return tag[a] < tag[b]; });
+    return;
+  }
+  slot.assign(static_cast<std::size_t>(largest) + 1, -1);
+  for (int i = 0; i < n; ++i) slot[tag[i]] = i;
+  std::size_t k = 0;
+  for (const int i : slot)
+    if (i >= 0) order[k++] = i;
+}
+
+}  // namespace
+
 struct LiggghtsSession::Impl {
   LAMMPS_NS::LAMMPS *lmp = nullptr;
   LAMMPS_NS::FixCoupleGas *couple = nullptr;
+  // The coupler sees the particles in atom-ID order, not in LIGGGHTS' storage order: it sums
+  // over them per cell, floating-point sums depend on their order, and LIGGGHTS changes the
+  // storage order (atom sort, read_restart) differently in a continued and an uninterrupted run.
+  // order[k]: storage index of the k-th particle by ID. It and the copies in ID order hold until
+  // the next run() or command() (the coupler asks twice per gas step: one copy serves both).
+  std::vector<int> order, slot;
+  bool orderValid = false, copyValid = false;
+  std::vector<double> position, velocity, radius, density;  // in ID order
+  std::vector<double> force;                                // in storage order
+
+  const std::vector<int> &idOrder() {
+    if (!orderValid) sortById(*lmp->atom, order, slot);
+    orderValid = true;
+    return order;
+  }
+  void invalidate() { orderValid = copyValid = false; }
 };
 
 namespace {
@@ -82,9 +123,13 @@ LiggghtsSession::LiggghtsSession(const LiggghtsSessionOptions &options, MPI_Comm
 
 LiggghtsSession::~LiggghtsSession() { delete impl_->lmp; }
 
-void LiggghtsSession::command(const std::string &line) { impl_->lmp->input->one(line.c_str()); }
+void LiggghtsSession::command(const std::string &line) {
+  impl_->invalidate();
+  impl_->lmp->input->one(line.c_str());
+}
 
 void LiggghtsSession::run(long steps) {
+  impl_->invalidate();
   LAMMPS_NS::LAMMPS *lmp = impl_->lmp;
   LAMMPS_NS::Output *output = lmp->output;
   // "run N pre no post no" continues where the previous run stopped, without a new setup (as
@@ -141,19 +186,43 @@ std::size_t LiggghtsSession::particleCount() const {
   return static_cast<std::size_t>(impl_->lmp->atom->nlocal);
 }
 
-coupler::ParticlesView LiggghtsSession::particles() const {
-  LAMMPS_NS::Atom *atom = impl_->lmp->atom;
-  const std::size_t n = particleCount();
+coupler::ParticlesView LiggghtsSession::particles() {
+  Impl &s = *impl_;
+  const LAMMPS_NS::Atom *atom = s.lmp->atom;
+  const std::vector<int> &order = s.idOrder();
+  const std::size_t n = order.size();
+  if (!s.copyValid) {
+    s.position.resize(3 * n);
+    s.velocity.resize(3 * n);
+    s.radius.resize(n);
+    s.density.resize(n);
+    for (std::size_t k = 0; k < n; ++k) {
+      const int i = order[k];
+      for (int d = 0; d < 3; ++d) {
+        s.position[3 * k + d] = atom->x[i][d];
+        s.velocity[3 * k + d] = atom->v[i][d];
+      }
+      s.radius[k] = atom->radius[i];
+      s.density[k] = atom->density[i];
+    }
+    s.copyValid = true;
+  }
   coupler::ParticlesView view;
-  // LAMMPS allocates its per-atom 2D arrays as one contiguous block: x[0] holds 3*nmax values.
-  view.position = {n ? atom->x[0] : nullptr, 3 * n};
-  view.velocity = {n ? atom->v[0] : nullptr, 3 * n};
-  view.radius = {atom->radius, n};
-  view.density = {atom->density, n};
+  view.position = {s.position.data(), 3 * n};
+  view.velocity = {s.velocity.data(), 3 * n};
+  view.radius = {s.radius.data(), n};
+  view.density = {s.density.data(), n};
   return view;
 }
 
-void LiggghtsSession::setGasForce(const double *force) { impl_->couple->set_gas_force(force); }
+void LiggghtsSession::setGasForce(const double *force) {
+  Impl &s = *impl_;
+  const std::vector<int> &order = s.idOrder();
+  s.force.resize(3 * order.size());
+  for (std::size_t k = 0; k < order.size(); ++k)
+    for (int d = 0; d < 3; ++d) s.force[3 * static_cast<std::size_t>(order[k]) + d] = force[3 * k + d];
+  s.couple->set_gas_force(s.force.data());
+}
 
 void LiggghtsSession::initialiseVtkOnAllRanks() {
   std::vector<std::string> words{"liggghts", "-log", "none", "-screen", "none"};
@@ -168,9 +237,11 @@ void LiggghtsSession::initialiseVtkOnAllRanks() {
 
 std::array<double, 2> LiggghtsSession::kineticEnergies() const {
   LAMMPS_NS::Atom *atom = impl_->lmp->atom;
-  const int n = atom->nlocal;
+  // summed in ID order, so that it does not depend on LIGGGHTS' storage order (Impl::order)
+  std::vector<int> order, slot;
+  sortById(*atom, order, slot);
   double local[2] = {0.0, 0.0};
-  for (int i = 0; i < n; ++i) {
+  for (const int i : order) {
     const double r = atom->radius[i];
     const double m = atom->density[i] * coupler::sphereVolume(2.0 * r);  // the sphere's mass
     const double *v = atom->v[i];

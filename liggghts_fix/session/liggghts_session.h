@@ -62,12 +62,14 @@ class LiggghtsSession {
   std::array<bool, 3> periodic() const;
 
   std::size_t particleCount() const;  // local particles
-  // Positions, velocities, radii and densities of the local particles, viewed in place.
-  // Valid until the next run() or command().
-  coupler::ParticlesView particles() const;
+  // Positions, velocities, radii and densities of the local particles in the order of their
+  // atom IDs (copied: LIGGGHTS' own storage order changes with its atom sort and read_restart,
+  // and the coupler's sums over particles must not, or a continued run would differ from an
+  // uninterrupted one). Valid until the next particles(), run() or command().
+  coupler::ParticlesView particles();
   // Sets the force of the gas on each local particle [N] (3 per particle, the force on the
-  // sphere, local order as in particles()); fix couple/gas adds it in every step of the next
-  // run(), its first half-kick included.
+  // sphere, in the order of particles(): by atom ID); fix couple/gas adds it in every step of
+  // the next run(), its first half-kick included.
   void setGasForce(const double *force);
 
   // Translational and rotational kinetic energy of the spheres [J] (Fig. 4 of the paper).

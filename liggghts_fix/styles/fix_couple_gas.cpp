@@ -30,6 +30,7 @@ FixCoupleGas::FixCoupleGas(LAMMPS *lmp, int narg, char **arg) :
                       "(per-atom radius, density and rmass)");
 
   create_attribute = 1;  // atoms inserted later start with no gas force
+  restart_peratom = 1;   // the gas force of each atom is saved in restart files
   vector_flag = 1;
   size_vector = 3;
   global_freq = 1;
@@ -38,12 +39,15 @@ FixCoupleGas::FixCoupleGas(LAMMPS *lmp, int narg, char **arg) :
 
   grow_arrays(atom->nmax);
   atom->add_callback(0);
-  for (int i = 0; i < atom->nmax; i++) gasforce[i][0] = gasforce[i][1] = gasforce[i][2] = 0.0;
+  atom->add_callback(1);
+  // zero here; after a read_restart LIGGGHTS then sets each atom's saved force (unpack_restart)
+  for (int i = 0; i < atom->nmax; i++) set_arrays(i);
 }
 
 FixCoupleGas::~FixCoupleGas()
 {
   atom->delete_callback(id, 0);
+  atom->delete_callback(id, 1);
   memory->destroy(gasforce);
 }
 
@@ -62,6 +66,12 @@ void FixCoupleGas::init()
 
 void FixCoupleGas::setup(int vflag)
 {
+  // the applied forces from the gas forces (after a read_restart these come from the file)
+  const int nlocal = atom->nlocal;
+  for (int i = 0; i < nlocal; i++) {
+    const double scale = (atom->mask[i] & groupbit) ? mass_scale(i) : 0.0;
+    for (int k = 0; k < 3; k++) gasforce[i][3 + k] = scale * gasforce[i][k];
+  }
   post_force(vflag);
 }
 
@@ -75,6 +85,10 @@ double FixCoupleGas::mass_scale(int i) const
   return atom->rmass[i] / (atom->density[i] * lecosim::coupler::sphereVolume(2.0 * atom->radius[i]));
 }
 
+/* set_gas_force adds the change of the gas force to LIGGGHTS' forces, f += new - old, which
+   rounds differently from f = f_rest + new. The old force must therefore be the one these forces
+   hold: after a read_restart it is the saved one (pack_restart/unpack_restart), which setup's
+   post_force adds, so that a continued run holds the uninterrupted run's forces to the bit. */
 void FixCoupleGas::set_gas_force(const double *force)
 {
   double **f = atom->f;
@@ -83,9 +97,12 @@ void FixCoupleGas::set_gas_force(const double *force)
   for (int i = 0; i < nlocal; i++) {
     const bool in_group = (mask[i] & groupbit) != 0;
     const double scale = in_group ? mass_scale(i) : 0.0;
+    double *held = gasforce[i];
     for (int k = 0; k < 3; k++) {
-      f[i][k] += scale * (force[3 * i + k] - gasforce[i][k]);
-      gasforce[i][k] = in_group ? force[3 * i + k] : 0.0;
+      const double applied = scale * force[3 * i + k];
+      f[i][k] += applied - held[3 + k];
+      held[k] = in_group ? force[3 * i + k] : 0.0;
+      held[3 + k] = applied;
     }
   }
 }
@@ -99,10 +116,10 @@ void FixCoupleGas::post_force(int)
   double sum[3] = {0.0, 0.0, 0.0};
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    const double scale = mass_scale(i);
+    const double *held = gasforce[i];
     for (int k = 0; k < 3; k++) {
-      f[i][k] += scale * gasforce[i][k];
-      sum[k] += gasforce[i][k];
+      f[i][k] += held[3 + k];
+      sum[k] += held[k];
     }
   }
   MPI_Allreduce(sum, total, 3, MPI_DOUBLE, MPI_SUM, world);
@@ -116,32 +133,60 @@ double FixCoupleGas::compute_vector(int n)
 
 double FixCoupleGas::memory_usage()
 {
-  return atom->nmax * 3 * sizeof(double);
+  return atom->nmax * 6 * sizeof(double);
 }
 
 void FixCoupleGas::grow_arrays(int nmax)
 {
-  memory->grow(gasforce, nmax, 3, "couple/gas:gasforce");
+  memory->grow(gasforce, nmax, 6, "couple/gas:gasforce");
 }
 
 void FixCoupleGas::copy_arrays(int i, int j, int)
 {
-  for (int k = 0; k < 3; k++) gasforce[j][k] = gasforce[i][k];
+  for (int k = 0; k < 6; k++) gasforce[j][k] = gasforce[i][k];
 }
 
 void FixCoupleGas::set_arrays(int i)
 {
-  gasforce[i][0] = gasforce[i][1] = gasforce[i][2] = 0.0;
+  for (int k = 0; k < 6; k++) gasforce[i][k] = 0.0;
 }
 
 int FixCoupleGas::pack_exchange(int i, double *buf)
 {
-  for (int k = 0; k < 3; k++) buf[k] = gasforce[i][k];
-  return 3;
+  for (int k = 0; k < 6; k++) buf[k] = gasforce[i][k];
+  return 6;
 }
 
 int FixCoupleGas::unpack_exchange(int nlocal, double *buf)
 {
-  for (int k = 0; k < 3; k++) gasforce[nlocal][k] = buf[k];
-  return 3;
+  for (int k = 0; k < 6; k++) gasforce[nlocal][k] = buf[k];
+  return 6;
+}
+
+/* restart file: per atom, the count of values (LAMMPS' convention) and the gas force [N] */
+int FixCoupleGas::pack_restart(int i, double *buf)
+{
+  buf[0] = 4;
+  for (int k = 0; k < 3; k++) buf[1 + k] = gasforce[i][k];
+  return 4;
+}
+
+void FixCoupleGas::unpack_restart(int nlocal, int nth)
+{
+  double **extra = atom->extra;
+  // skip the values of the fixes stored before this one
+  int m = 0;
+  for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
+  m++;
+  for (int k = 0; k < 3; k++) gasforce[nlocal][k] = extra[nlocal][m++];
+}
+
+int FixCoupleGas::size_restart(int)
+{
+  return 4;
+}
+
+int FixCoupleGas::maxsize_restart()
+{
+  return 4;
 }

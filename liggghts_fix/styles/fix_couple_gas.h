@@ -41,15 +41,24 @@ class FixCoupleGas : public Fix {
   void set_arrays(int);
   int pack_exchange(int, double *);
   int unpack_exchange(int, double *);
+  // The gas force goes into the restart file: LIGGGHTS' forces at a restart then hold it as in
+  // the uninterrupted run, and set_gas_force corrects them by the same amount (bit-exact restart)
+  int pack_restart(int, double *);
+  void unpack_restart(int, int);
+  int size_restart(int);
+  int maxsize_restart();
 
   // The coupler's side: sets the force of the gas on each local atom [N] (3 per atom, local atom
   // order), the force on a SPHERE of the atom's radius, in dimension 2 too. Also corrects the
   // forces LIGGGHTS holds from the last step, so that the next step's first half-kick already
   // sees the new gas force.
   void set_gas_force(const double *force);
-  const double *gas_force() const { return gasforce ? gasforce[0] : NULL; }
+  const double *gas_force(int i) const { return gasforce[i]; }  // atom i: 3 values [N]
 
  private:
+  // per atom: [0..2] the gas force on the sphere [N] (thermo, restart files), [3..5] the force
+  // added to LIGGGHTS' f, scaled to the atom's rmass (mass_scale), kept so that a step adds it
+  // without recomputing the scale
   double **gasforce;
   double total[3];   // total gas force added in the last step [N], for thermo output
   double mass_scale(int i) const;

@@ -1,6 +1,8 @@
+# The coupled bed with the resting-contact rule on: a continued run ends bit-exactly where the
+# uninterrupted run ends (gas fields, particles, bed.csv).
 lecosim_add_python_test(restart_continue_run NEEDS lecosimFoam
   SCRIPT check_restart.py
-  ARGS   ${PROJECT_SOURCE_DIR}/cases/wachem2001/run ${CMAKE_CURRENT_BINARY_DIR}/work
+  ARGS   ${PROJECT_SOURCE_DIR}/cases/wachem2001/run $<TARGET_FILE:lecosim-liggghts> ${CMAKE_CURRENT_BINARY_DIR}/work
   LABELS integration foam_solver cases)
 # The particle side alone (LIGGGHTS, fix hardsphere/louge with the resting-contact rule): a continued
 # run with the atoms stored in another order ends bit-exactly where the uninterrupted run ends.
@@ -9,3 +11,11 @@ lecosim_add_python_test(restart_liggghts_bit_exact NEEDS lecosim-liggghts
   ARGS   $<TARGET_FILE:lecosim-liggghts> ${CMAKE_CURRENT_SOURCE_DIR}/in.restart_bed ${CMAKE_CURRENT_BINARY_DIR}/work_liggghts
   LABELS integration
   TIMEOUT 300)
+# The session and fix couple/gas: particles handed over in atom-ID order, the gas force saved in the
+# restart file (the first step of a continued session bit-exact).
+if(TARGET lecosim_liggghts)
+  lecosim_add_gtest(test_session_restart
+    SOURCES test_session_restart.cpp
+    LIBS    lecosim::liggghts
+    LABELS  integration liggghts_fix)
+endif()

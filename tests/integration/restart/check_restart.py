@@ -1,20 +1,20 @@
 #!/usr/bin/env python3
-"""A run continues from a written time and gives the uninterrupted run's result:
+"""A run continues from a written time and gives the uninterrupted run's result to the last bit:
 `cases/wachem2001/run --continue`.
 
-Runs the case (600 particles, hard-sphere collisions) to T with a write at T/2, continues a copy
-of it from T/2 to T, and checks: the continued run reads LIGGGHTS' restart file and the gas fields
-of T/2, has every particle, leaves one bed.csv row per sample time (the rows after T/2 replaced,
-none doubled), and ends with the uninterrupted run's state (pressure drop and kinetic energy of
-every sample after T/2 within 1e-8).
+Runs the case (600 particles, hard-sphere collisions with the resting-contact rule on, its default)
+to T with a write at T/2, continues a copy of it from T/2 to T, and checks: the continued run read
+LIGGGHTS' restart file (with each particle's gas force, which fix couple/gas saves there) and the
+gas fields of T/2, stores the atoms in another order than the uninterrupted run (LIGGGHTS sorts
+them at its set-up after read_restart), has every particle, leaves one bed.csv row per sample
+time (the rows after T/2 replaced, none doubled), and ends in the uninterrupted run's state bit
+for bit: every bed.csv column after T/2 but the wall times identical, the gas fields of T (U, p,
+phi, gasFraction, written at 17 digits) identical, and every particle's position, velocity and
+spin at T (read from both liggghts.restart, sorted by atom ID, at 17 digits) identical.
 
-With LIGGGHTS' soft-sphere contacts instead, a continued run drifts away from the uninterrupted
-one (LIGGGHTS rebuilds and sorts its neighbour lists after a restart, which reorders sums in a
-chaotic bed; docs/architecture.md); the event-driven hard-sphere fix rebuilds its neighbour
-structure every step in either run, so both follow the same trajectory.
-
-usage: check_restart.py RUN_SCRIPT WORKDIR
+usage: check_restart.py RUN_SCRIPT LECOSIM_LIGGGHTS WORKDIR
 """
+import json
 import os
 import shutil
 import subprocess
@@ -36,36 +36,63 @@ def run(args):
     return p.stdout
 
 
+# LIGGGHTS restart file -> text: the atoms by ID at 17 digits (doubles round-trip), and the atom
+# IDs in the order the file stores them (atom sort off, so run 0 keeps that order)
+RESTART_TO_TEXT = """atom_modify map array
+read_restart {restart}
+atom_modify sort 0 0.0
+communicate single vel yes
+pair_style none
+dump state all custom 1 {out}.state id x y z vx vy vz omegax omegay omegaz
+dump_modify state sort id format "%d %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g"
+dump order all custom 1 {out}.order id
+run 0
+"""
+
+# bed.csv columns that are the run's own wall time, not its physics
+WALL_TIMES = ("wallGas", "wallParticles", "wallExchange")
+
+
+def particles_at(liggghts, restart, out):
+    with open(out + ".in", "w") as f:
+        f.write(RESTART_TO_TEXT.format(restart=restart, out=out))
+    run([liggghts, "-log", out + ".log", "-screen", "none", "-in", out + ".in"])
+    def atoms(path):
+        return open(path).read().split("ITEM: ATOMS")[1].splitlines()[1:]
+    return atoms(out + ".state"), [int(line) for line in atoms(out + ".order")]
+
+
 def main():
-    run_script, work = sys.argv[1:3]
+    run_script, liggghts, work = sys.argv[1:4]
     shutil.rmtree(work, ignore_errors=True)
     os.makedirs(work)
     whole, cont = os.path.join(work, "whole"), os.path.join(work, "continued")
-    # rest_velocity 0: with the resting-contact rule on, a continued run differs from an
-    # uninterrupted one by 1-3 % after 0.04 s. Not the collision engine: ties between events are
-    # broken by atom ID (test_collision_order; restart_liggghts_bit_exact shows LIGGGHTS alone with
-    # the rule continuing bit-exactly with the atoms stored in another order). The forces on the
-    # particles at the first step after the restart already differ in the last bit (measured
-    # 2026-12-14: 191 of the 600 particles, in a copy of the case with LIGGGHTS' atom sort off, so
-    # with the atoms in the same order in both runs; the kicked velocities of a few particles
-    # differ in the last bit also with rest_velocity 0): the gas side does not restart bit-exactly.
-    # The rule's speed threshold turns such round-off into different decisions (rest or rebound);
-    # without it the difference stays below the 10 digits of bed.csv over these 0.02 s.
-    common = ["--particles", "600", "--bed", "loose", "--rest-velocity", "0", "--U", "0.9", "--collisions", "hardsphere", "--no-post"]
+    # the resting-contact rule at its default (on): its speed threshold turns any round-off a
+    # restart leaves into other rest-or-rebound decisions, so only a bit-exact restart passes
+    common = ["--particles", "600", "--bed", "loose", "--U", "0.9", "--collisions", "hardsphere", "--no-post"]
     run([run_script, "--time", repr(T), "--write-interval", repr(T / 2), "--out", whole] + common)
-    half = "%g" % (T / 2)
+    half, end = "%g" % (T / 2), "%g" % T
     failures = []
     if not os.path.exists(os.path.join(whole, half, "liggghts.restart")):
         print("FAILED: no %s/liggghts.restart written at t = %s s" % (half, half))
         return 1
+    rest_velocity = json.load(open(os.path.join(whole, "run.json")))["rest_velocity"]
+    print("resting-contact rule: rest_velocity %g m/s" % rest_velocity)
+    if not rest_velocity > 0:
+        failures.append("the run has the resting-contact rule off (rest_velocity %g): the check needs it on"
+                        % rest_velocity)
     shutil.copytree(whole, cont)
-    shutil.rmtree(os.path.join(cont, "%g" % T))
+    shutil.rmtree(os.path.join(cont, end))
     run([run_script, "--time", repr(T), "--out", cont, "--continue"] + common)
     log = open(os.path.join(cont, "log.lecosimFoam")).read()
     if "Particles continue from" not in log or "Gas fraction read from" not in log:
         failures.append("the continued run did not read the restart state of t = %s s" % half)
+    if "Resetting per-atom state of Fix gas Style couple/gas" not in open(os.path.join(cont, "log.liggghts")).read():
+        failures.append("the continued run did not read the particles' gas force from the restart file")
 
     rows = [np.genfromtxt(os.path.join(c, "postProcessing", "lecosim", "bed.csv"), delimiter=",", names=True)
+            for c in (whole, cont)]
+    text = [[line.split(",") for line in open(os.path.join(c, "postProcessing", "lecosim", "bed.csv"))]
             for c in (whole, cont)]
     a, b = rows
     print("bed.csv rows: %d (whole), %d (continued)" % (a.size, b.size))
@@ -74,13 +101,35 @@ def main():
     if not np.all(b["particles"] == 600):
         failures.append("particles lost")
     if a.size == b.size:
-        after = a["time"] > T / 2 + 1e-9
-        for col in ("pressureDrop", "kineticEnergy", "bedHeight"):
-            d = np.max(np.abs(a[col][after] - b[col][after]) / np.maximum(np.abs(a[col][after]), 1e-300))
-            print("%-14s after T/2: largest relative difference whole/continued %.2e" % (col, d))
-            if not d < 1e-8:
-                failures.append("%s differs by %.2e after the restart" % (col, d))
-    return foamcase.finish(failures, "run continued from its restart state")
+        header = text[0][0]
+        after = [k for k in range(1, len(text[0])) if float(text[0][k][0]) > T / 2 + 1e-9]
+        columns = [j for j, name in enumerate(header) if name.strip() not in WALL_TIMES]
+        differing = [header[j].strip() for j in columns if any(text[0][k][j] != text[1][k][j] for k in after)]
+        print("bed.csv: %d rows after T/2, columns differing whole/continued (wall times left out): %s"
+              % (len(after), ", ".join(differing) or "none"))
+        if differing:
+            failures.append("bed.csv columns %s differ after the restart" % ", ".join(differing))
+
+    for field in ("U", "p", "phi", "gasFraction"):
+        fields = [open(os.path.join(c, end, field)).read() for c in (whole, cont)]
+        if fields[0] != fields[1]:
+            failures.append("the gas field %s of t = %s s differs" % (field, end))
+    print("gas fields U, p, phi, gasFraction of t = %s s compared (17 digits)" % end)
+
+    (state_w, order_w), (state_c, order_c) = (
+        particles_at(liggghts, os.path.join(c, end, "liggghts.restart"), os.path.join(work, name))
+        for c, name in ((whole, "whole"), (cont, "continued")))
+    moved = sum(i != j for i, j in zip(order_w, order_c))
+    print("particles at t = %s s: %d (whole), %d (continued); stored at another place in the continued run: %d"
+          % (end, len(state_w), len(state_c), moved))
+    if moved == 0:
+        failures.append("the continued run stores the atoms in the same order: the check proves less")
+    differing = sum(x != y for x, y in zip(state_w, state_c)) + abs(len(state_w) - len(state_c))
+    print("particles whose position, velocity or spin differs at t = %s s: %d" % (end, differing))
+    if len(state_w) != 600 or differing:
+        first = next(((x, y) for x, y in zip(state_w, state_c) if x != y), ("", ""))
+        failures.append("%d particles differ at t = %s s, first\n  %s\n  %s" % ((differing, end) + first))
+    return foamcase.finish(failures, "run continued from its restart state bit for bit")
 
 
 if __name__ == "__main__":
