@@ -143,57 +143,110 @@ def read_digitised(directory=DIGITISED_DIR):
     return out
 
 
+# Legacy VTK data types and their big-endian numpy types (the byte order of BINARY files)
+VTK_BINARY_TYPES = {"float": ">f4", "double": ">f8", "int": ">i4", "unsigned_int": ">u4",
+                    "long": ">i8", "unsigned_long": ">u8", "vtktypeint64": ">i8", "vtkIdType": ">i8",
+                    "short": ">i2", "unsigned_short": ">u2", "char": "i1", "unsigned_char": "u1"}
+
+
 def read_particle_vtk(path):
-    """A LIGGGHTS `dump custom/vtk` file (legacy VTK, ASCII, POLYDATA; version 5.1 with
+    """A LIGGGHTS `dump custom/vtk` file (legacy VTK POLYDATA, ASCII or BINARY, version 5.1 with
     OFFSETS/CONNECTIVITY or older): {'points': (n, 3), field name: (n,) or (n, k)}."""
-    with open(path) as f:
-        tok = f.read().split()
-    out = {}
-    i = 0
-    # Skip the header lines: the first keyword we know is DATASET.
-    while i < len(tok) and tok[i] != "DATASET":
-        i += 1
-    if i == len(tok) or tok[i + 1] != "POLYDATA":
+    with open(path, "rb") as f:
+        data = f.read()
+    header = data.split(b"\n", 3)
+    if len(header) < 4 or header[2].strip() not in (b"ASCII", b"BINARY"):
+        raise PostError("%s: not a legacy VTK file (third line must be ASCII or BINARY)" % path)
+    binary = header[2].strip() == b"BINARY"
+    pos = sum(len(h) + 1 for h in header[:3])
+
+    def line():
+        """The next keyword line (ASCII: the next tokens up to the keyword's arguments)."""
+        nonlocal pos
+        while pos < len(data) and data[pos:pos + 1].isspace():
+            pos += 1
+        end = data.find(b"\n", pos)
+        end = len(data) if end < 0 else end
+        words = data[pos:end].decode("ascii", "replace").split()
+        pos = end + 1
+        return words
+
+    def values(count, vtk_type):
+        """count values of vtk_type after the current keyword line."""
+        nonlocal pos
+        if binary:
+            if vtk_type not in VTK_BINARY_TYPES:
+                raise PostError("%s: VTK data type '%s' not supported; valid: %s"
+                                % (path, vtk_type, ", ".join(sorted(VTK_BINARY_TYPES))))
+            dtype = np.dtype(VTK_BINARY_TYPES[vtk_type])
+            nbytes = count * dtype.itemsize
+            if pos + nbytes > len(data):
+                raise PostError("%s: truncated (%d values of %s expected)" % (path, count, vtk_type))
+            out = np.frombuffer(data, dtype, count, pos).astype(float)
+            pos += nbytes
+            return out
+        # ASCII: the next count whitespace-separated tokens; what split leaves is the file's rest
+        toks = data[pos:].split(None, count)
+        if len(toks) < count:
+            raise PostError("%s: truncated (%d values of %s expected)" % (path, count, vtk_type))
+        out = np.array(toks[:count], float)
+        pos = len(data) - len(toks[count]) if len(toks) > count else len(data)
+        return out
+
+    words = line()
+    while words and words[0] != "DATASET":
+        words = line()
+    if len(words) < 2 or words[1] != "POLYDATA":
         raise PostError("%s: not a POLYDATA legacy VTK file (no 'DATASET POLYDATA')" % path)
-    i += 2
+    out = {}
     n = None
-    while i < len(tok):
-        key = tok[i]
+    while True:
+        words = line()
+        if not words:
+            if pos >= len(data):
+                break
+            continue
+        key = words[0]
         if key == "POINTS":
-            n = int(tok[i + 1])
-            out["points"] = np.array(tok[i + 3:i + 3 + 3 * n], float).reshape(n, 3)
-            i += 3 + 3 * n
+            n = int(words[1])
+            out["points"] = values(3 * n, words[2]).reshape(n, 3)
         elif key in ("VERTICES", "LINES", "POLYGONS"):
-            a, b = int(tok[i + 1]), int(tok[i + 2])
-            i += 3
-            if i < len(tok) and tok[i] == "OFFSETS":
-                i += 2 + a
-                if tok[i] != "CONNECTIVITY":
+            a, b = int(words[1]), int(words[2])
+            save = pos
+            nxt = line()
+            if nxt and nxt[0] == "OFFSETS":
+                values(a, nxt[1])
+                conn = line()
+                if not conn or conn[0] != "CONNECTIVITY":
                     raise PostError("%s: CONNECTIVITY expected after OFFSETS" % path)
-                i += 2 + b
+                values(b, conn[1])
             else:
-                i += b
+                pos = save
+                values(b, "int")
         elif key == "POINT_DATA":
-            i += 2
+            pass
         elif key == "FIELD":
-            arrays = int(tok[i + 2])
-            i += 3
-            for _ in range(arrays):
-                name, k, m = tok[i], int(tok[i + 1]), int(tok[i + 2])
-                vals = np.array(tok[i + 4:i + 4 + k * m], float)
+            for _ in range(int(words[2])):
+                name, k, m, vtk_type = line()[:4]
+                k, m = int(k), int(m)
+                vals = values(k * m, vtk_type)
                 out[name] = vals if k == 1 else vals.reshape(m, k)
-                i += 4 + k * m
         elif key in ("SCALARS", "VECTORS"):
-            name = tok[i + 1]
-            k = 3 if key == "VECTORS" else (int(tok[i + 3]) if tok[i + 3].isdigit() else 1)
-            i += 4 if key == "SCALARS" and tok[i + 3].isdigit() else 3
-            if key == "SCALARS" and tok[i] == "LOOKUP_TABLE":
-                i += 2
-            vals = np.array(tok[i:i + k * n], float)
+            name, vtk_type = words[1], words[2]
+            k = 3 if key == "VECTORS" else (int(words[3]) if len(words) > 3 else 1)
+            if key == "SCALARS":
+                save = pos
+                lut = line()
+                if not lut or lut[0] != "LOOKUP_TABLE":
+                    pos = save
+            vals = values(k * n, vtk_type)
             out[name] = vals if k == 1 else vals.reshape(n, k)
-            i += k * n
+        elif key == "METADATA":
+            # VTK 9's array information: up to the next empty line
+            end = data.find(b"\n\n", pos - 1)
+            pos = len(data) if end < 0 else end + 2
         else:
-            raise PostError("%s: unexpected keyword '%s' at token %d" % (path, key, i))
+            raise PostError("%s: unexpected keyword '%s'" % (path, key))
     if "points" not in out:
         raise PostError("%s has no POINTS" % path)
     return out
