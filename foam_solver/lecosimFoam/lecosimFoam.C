@@ -19,7 +19,7 @@ Description
 \*---------------------------------------------------------------------------*/
 
 #include "fvCFD.H"
-#include "pimpleControl.H"
+#include "gasPimpleControl.H"
 #include "fixedValueFvPatchFields.H"
 #include "particleCoupling.H"
 #include "bedMonitor.H"
@@ -46,8 +46,9 @@ int main(int argc, char *argv[])
     #include "setRootCaseLists.H"
     #include "createTime.H"
     #include "createMesh.H"
-    #include "createControl.H"
+    gasPimpleControl pimple(mesh);
     #include "createFields.H"
+    pimple.setRelaxedField(p);
 
     Info<< "\nStarting time loop\n" << endl;
 

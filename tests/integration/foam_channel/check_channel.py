@@ -22,12 +22,21 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 import foamcase  # noqa: E402
 
 
-def run_channel(solver, template, work, p_solver, failures):
-    """Runs the channel with the given pressure solver and checks it against the analytic flow.
-    Returns U, p of the last time."""
-    print("--- pressure solver %s" % p_solver)
-    case = os.path.join(work, "foam_channel-" + p_solver)
+def run_channel(solver, template, work, p_solver, failures, p_relaxation=None):
+    """Runs the channel with the given pressure solver (and, if given, the pressure field
+    under-relaxed by that factor) and checks it against the analytic flow. Returns U, p of the
+    last time."""
+    label = p_solver + ("-p-relaxed" if p_relaxation else "")
+    print("--- pressure solver %s%s" % (p_solver, ", p relaxed by %g" % p_relaxation if p_relaxation else ""))
+    case = os.path.join(work, "foam_channel-" + label)
     foamcase.copy_case(template, case, {"@P_SOLVER@": p_solver})
+    if p_relaxation:
+        # p.relax() needs p's previous iteration, which lecosimFoam stores only for a relaxed p.
+        # OpenFOAM relaxes with the 'p' factor in the outer iterations before the last (the last
+        # uses 'pFinal', default 1): two outer iterations make the first one relax.
+        path = os.path.join(case, "system", "fvSolution")
+        text = open(path).read().replace("nOuterCorrectors    1;", "nOuterCorrectors    2;")
+        open(path, "w").write(text + "\nrelaxationFactors { fields { p %g; } }\n" % p_relaxation)
 
     foamcase.run(["blockMesh"], case, "log.blockMesh")
     foamcase.run([solver], case, "log.lecosimFoam")
@@ -55,7 +64,7 @@ def run_channel(solver, template, work, p_solver, failures):
         status = "ok" if err <= rtol else "FAIL"
         print("%-40s got %+.6e  want %+.6e  rel.err %.2e (tol %.1e) %s" % (name, got, want, err, rtol, status))
         if err > rtol:
-            failures.append("%s (%s)" % (name, p_solver))
+            failures.append("%s (%s)" % (name, label))
 
     # Developed region: from 0.4 H up to 0.8 H (entrance length ~ (0.6 + 0.06 Re) W ~ 0.06 m here).
     rows = (y > 0.4 * H) & (y < 0.8 * H)
@@ -104,6 +113,9 @@ def main():
     p_solvers = (sys.argv[4] if len(sys.argv) > 4 else "PCG,sparseCholesky").split(",")
     failures = []
     fields = {name: run_channel(solver, template, work, name, failures) for name in p_solvers}
+    if "sparseCholesky" in p_solvers:
+        # the steady flow is the same with an under-relaxed pressure
+        run_channel(solver, template, work, "sparseCholesky", failures, p_relaxation=0.7)
     if "PCG" in fields and "sparseCholesky" in fields:
         # The two pressure solvers agree to PCG's tolerance (1e-10, relTol 0.01 on the first corrector)
         (U_pcg, p_pcg), (U_direct, p_direct) = fields["PCG"], fields["sparseCholesky"]
