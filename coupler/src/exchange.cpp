@@ -143,7 +143,7 @@ std::size_t Exchange::checkParticles(const ParticlesView& p) const {
   return n;
 }
 
-double Exchange::checkedDiameter(const ParticlesView& p, std::size_t i) const {
+void Exchange::failParticle(const ParticlesView& p, std::size_t i) const {
   const double* x = p.position.data() + 3 * i;
   if (!grid_.contains(x)) {
     const Eigen::Vector3d top = grid_.upper();
@@ -152,10 +152,17 @@ double Exchange::checkedDiameter(const ParticlesView& p, std::size_t i) const {
                      formatVector(top.data()) + " m" +
                      (grid_.is2D() ? " (z is not checked on a 2D grid)" : ""));
   }
+  // message names the smallest cell spacing as the upper limit
+  requireRange("diameter of particle " + std::to_string(i), diameterOf(p, i), 0.0, maxDiameter_,
+               "m", Bound::open);
+  throw InputError("particle " + std::to_string(i) + ": rejected");  // not reached
+}
+
+// Inline, with the messages out of line: it runs for every particle every step.
+inline double Exchange::checkedDiameter(const ParticlesView& p, std::size_t i) const {
   const double d = diameterOf(p, i);
-  if (!(d > 0.0 && d <= maxDiameter_))
-    requireRange("diameter of particle " + std::to_string(i), d, 0.0, maxDiameter_, "m",
-                 Bound::open);  // message names the smallest cell spacing as the upper limit
+  if (!(grid_.contains(p.position.data() + 3 * i) && d > 0.0 && d <= maxDiameter_))
+    failParticle(p, i);
   return d;
 }
 

@@ -155,6 +155,8 @@ class Exchange {
  private:
   std::size_t checkParticles(const ParticlesView& particles) const;
   double checkedDiameter(const ParticlesView& particles, std::size_t i) const;
+  [[noreturn, gnu::cold, gnu::noinline]] void failParticle(const ParticlesView& particles,
+                                                           std::size_t i) const;
 
   UniformGrid grid_;
   ExchangeConfig config_;
