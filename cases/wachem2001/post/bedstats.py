@@ -22,7 +22,10 @@ Conventions (the report, docs/validation/wachem2001.md, states them too):
   about 1.44 resolution bins (HANN_FWHM_BINS): peak widths are only comparable at equal
   resolution, and a width near that floor means "not resolved".
 * Dominant frequency: the highest local maximum of the PSD at or above MIN_PEAK_FREQUENCY =
-  0.5 Hz and one resolution bin (below lie the mean and slow drifts, not bubbles), refined by a
+  0.5 Hz and one resolution bin (below lie the mean and slow drifts, not bubbles) and at or below
+  MAX_PEAK_FREQUENCY = 50 Hz (bubbles and slugs pass at a few Hz; above lies step-scale noise,
+  e.g. centre counting's jumps of the gas fraction when a particle changes cell, whose PSD peaks
+  near the 500 Hz Nyquist frequency of the 1000 Hz series), refined by a
   parabola through the three highest points. Peak width: full width at half maximum, each
   crossing interpolated linearly.
 * A spectrum is called meaningful when its resolution is at most MAX_MEANINGFUL_RESOLUTION =
@@ -44,6 +47,7 @@ MIN_SEGMENTS = 3
 ZERO_PAD_FACTOR = 16
 HANN_FWHM_BINS = 1.44            # FWHM of the Hann window's main lobe in bins of fs / nperseg
 MIN_PEAK_FREQUENCY = 0.5         # Hz
+MAX_PEAK_FREQUENCY = 50.0        # Hz
 MAX_MEANINGFUL_RESOLUTION = 1.5  # Hz: the ~3 Hz peak then lies two bins or more above 0 Hz
 MIN_AVERAGING_TIME = 1.0         # s
 
@@ -341,9 +345,10 @@ def welch_psd(t, y, target_resolution=TARGET_RESOLUTION):
             "segments_note": segments_note}
 
 
-def dominant_frequency(spectrum, fmin=MIN_PEAK_FREQUENCY):
+def dominant_frequency(spectrum, fmin=MIN_PEAK_FREQUENCY, fmax=MAX_PEAK_FREQUENCY):
     """The frequency of the PSD's highest local maximum at or above fmin [Hz] and at least one
-    resolution bin above 0 Hz (what lies below is leakage of the mean and of slow drifts),
+    resolution bin above 0 Hz (what lies below is leakage of the mean and of slow drifts), and
+    at or below fmax [Hz] (what lies above is step-scale noise, not bubbles),
     refined by a parabola through it and its neighbours. None, with the reason, when the PSD
     has no local maximum there (e.g. it falls monotonically: a bed at rest)."""
     f, psd = spectrum.get("f"), spectrum.get("psd")
@@ -351,11 +356,12 @@ def dominant_frequency(spectrum, fmin=MIN_PEAK_FREQUENCY):
         return {"frequency_hz": None, "note": spectrum.get("note")}
     lowest = max(fmin, spectrum["resolution_hz"])
     inner = np.arange(1, len(f) - 1)
-    is_max = (f[inner] >= lowest) & (psd[inner] > psd[inner - 1]) & (psd[inner] >= psd[inner + 1])
+    is_max = ((f[inner] >= lowest) & (f[inner] <= fmax) & (psd[inner] > psd[inner - 1])
+              & (psd[inner] >= psd[inner + 1]))
     candidates = inner[is_max]
     if len(candidates) == 0:
         return {"frequency_hz": None,
-                "note": "not computed: the PSD has no peak above %.3g Hz" % lowest}
+                "note": "not computed: the PSD has no peak between %.3g and %.3g Hz" % (lowest, fmax)}
     k = int(candidates[np.argmax(psd[candidates])])
     a, b, c = psd[k - 1], psd[k], psd[k + 1]
     den = a - 2 * b + c

@@ -286,9 +286,9 @@ def write_report(runs, out, experiment_dir, transient):
          "resampled to %g Hz and passes through the same functions of `bedstats.py`." % bs.RESAMPLE_RATE,
          "* Spectra: Welch, Hann window, half-overlapping segments of 4 s (0.25 Hz resolution) when "
          "the series holds three of them (8 s), else three segments of half the series (resolution "
-         "2/T). Dominant frequency: highest peak at or above %g Hz; width: full width at half "
+         "2/T). Dominant frequency: highest peak from %g to %g Hz; width: full width at half "
          "maximum, interpolated. A Hann window alone gives a pure tone a width of %.2f resolution bins, "
-         "so widths compare only at equal resolution." % (bs.MIN_PEAK_FREQUENCY, bs.HANN_FWHM_BINS),
+         "so widths compare only at equal resolution." % (bs.MIN_PEAK_FREQUENCY, bs.MAX_PEAK_FREQUENCY, bs.HANN_FWHM_BINS),
          "* The experiment's digitised series (%s, U = 0.9 m/s) are short: 3 s of pressure, 2 s of "
          "solids fraction and bed height, i.e. 0.67 Hz and 1 Hz resolution; above their Nyquist "
          "frequency (12-15 Hz for the points' spacing) their spectrum is that of the interpolation."

@@ -187,6 +187,12 @@ def test_bedstats(work):
     f, psd = spectrum["f"], spectrum["psd"]
     ratio = psd[np.argmin(abs(f - F2))] / psd[np.argmin(abs(f - F1))]
     check(0.5 * (A2 / A1) ** 2 <= ratio <= 2 * (A2 / A1) ** 2, "PSD(7 Hz)/PSD(3.1 Hz) = %.3f, (A2/A1)^2 = %.3f" % (ratio, (A2 / A1) ** 2))
+    # step-scale noise above MAX_PEAK_FREQUENCY (as centre counting gives, near the 500 Hz Nyquist
+    # frequency) does not take the dominant frequency's place, however strong
+    noisy = y + 5 * A1 * np.sin(2 * np.pi * 489.0 * t)
+    _, npeak = bs.spectral_peak(t, noisy)
+    check(abs(npeak["frequency_hz"] - F1) <= npeak["resolution_hz"],
+          "with a 489 Hz tone 5x stronger the dominant frequency stays %.3f Hz = %.1f Hz" % (npeak["frequency_hz"], F1))
     # Parseval: the PSD integrates to the variance
     var = np.trapz(psd, f)
     check(abs(var - std ** 2) <= 0.05 * std ** 2, "integral of the PSD %.1f Pa^2 = variance %.1f within 5 %%" % (var, std ** 2))
