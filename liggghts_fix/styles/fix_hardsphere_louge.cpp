@@ -258,10 +258,14 @@ void FixHardsphereLouge::initial_integrate(int /*vflag*/)
   const double dt = update->dt;
   const int dim = domain->dimension;
 
-  index.clear();
-  for (int i = 0; i < nlocal; i++)
-    if (mask[i] & groupbit) index.push_back(i);
-  const size_t n = index.size();
+  // the group's atoms, collected without a branch per atom
+  index.resize(nlocal);
+  size_t n = 0;
+  for (int i = 0; i < nlocal; i++) {
+    index[n] = i;
+    n += (mask[i] & groupbit) != 0;
+  }
+  index.resize(n);
   // When the group holds every local atom the engine works on LIGGGHTS' own arrays (contiguous
   // rows, x[i][k] = x[0][3 i + k]); otherwise on packed copies of the group's atoms.
   const bool direct = n == static_cast<size_t>(nlocal) &&
@@ -283,7 +287,11 @@ void FixHardsphereLouge::initial_integrate(int /*vflag*/)
     // The force kick, in LIGGGHTS' convention a = f / rmass: fix gravity and fix couple/gas
     // produce forces consistent with rmass (also in 2D, where rmass is a disk mass).
     const double dtm = dt / rmass[i];
-    for (int k = 0; k < dim; k++) v[i][k] += dtm * f[i][k];
+    double *vi = v[i];
+    const double *fi = f[i];
+    vi[0] += dtm * fi[0];
+    vi[1] += dtm * fi[1];
+    if (dim == 3) vi[2] += dtm * fi[2];
     if (torque) {
       const double dti = dt / (0.4 * rmass[i] * radius[i] * radius[i]);
       if (dim == 2) omega[i][2] += dti * torque[i][2];

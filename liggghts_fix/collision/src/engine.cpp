@@ -277,6 +277,17 @@ class EngineD final : public Engine::Impl {
         to[k] = std::min(ck + 1, nc_[k] - 1);
       }
     }
+    if (!any_periodic_) {  // the 3^D block clipped to the grid: no index wraps
+      if constexpr (D == 2) {
+        for (int b = from[1]; b <= to[1]; ++b)
+          for (int a = from[0]; a <= to[0]; ++a) f(b * nc_[0] + a);
+      } else {
+        for (int cz = from[2]; cz <= to[2]; ++cz)
+          for (int b = from[1]; b <= to[1]; ++b)
+            for (int a = from[0]; a <= to[0]; ++a) f((cz * nc_[1] + b) * nc_[0] + a);
+      }
+      return;
+    }
     auto wrap = [this](int a, int k) { return a < 0 ? a + nc_[k] : (a >= nc_[k] ? a - nc_[k] : a); };
     if constexpr (D == 2) {
       for (int b = from[1]; b <= to[1]; ++b) {
@@ -445,7 +456,7 @@ class EngineD final : public Engine::Impl {
     ev_.assign(n, Ev{});
     dyn_.assign(n, Dyn{});
     link_.assign(n, Link{});
-    hpos_.assign(n, -1);
+    q_.assign(n, Queued{});
     heap_.clear();
     heap_.reserve(n);
     moved_.assign(n, 0);
@@ -840,7 +851,7 @@ class EngineD final : public Engine::Impl {
       e.kind = kNone;
     }
     const bool queue = cfg.scheduler == Scheduler::EventQueue;
-    if (queue) heap_.clear();
+    if (queue) calendar_reset(dt);
     // One pass in slot order: when particle i is reached, every pair (k, i) with k < i has been
     // predicted already, so after its own pairs (j > i), walls and exit its event is final.
     for (int i = 0; i < n_; ++i) {
@@ -872,16 +883,78 @@ class EngineD final : public Engine::Impl {
         if (te <= dt && te < ei.ev_t) set_event(i, te, kExit, 0, 0);
       }
       if (!queue) continue;
-      if (ei.ev_t <= dt) {
-        hpos_[i] = static_cast<int>(heap_.size());
-        heap_.push_back(heap_entry(ei.ev_t, ei.key, i));
-      } else {
-        hpos_[i] = -1;
+      q_[i].hpos = -1;
+      if (ei.ev_t <= dt) bucket_link(i, bucket_index(ei.ev_t));
+      else q_[i].bucket = -1;
+    }
+  }
+
+  // ---------------------------------------------------------------- calendar of the step
+  // Events are queued in B buckets of equal width over [0, horizon] (a calendar queue, Brown 1988;
+  // as used for event-driven MD by Paul, J. Comput. Phys. 221 (2007) 615): a bucket is an unsorted
+  // doubly linked list, O(1) to insert into and remove from. Only the current bucket, the one of the
+  // event being executed, is kept ordered, in the indexed heap below; when it runs empty the next
+  // non-empty bucket is moved into the heap. Bucket indices are floor(t B / horizon), monotone in t,
+  // so every event of a later bucket is strictly later: the events run in exactly the (t, key) order
+  // of one heap over all of them, bit for bit, while the heap holds a few entries instead of N
+  // (in the coupled bed ~1400 sift-downs of a 3110-entry heap per step cost more than the
+  // predictions). Events clustered in time (a TC sequence) only make the current heap larger.
+  int bucket_index(double t) const {
+    return std::min(static_cast<int>(t * inv_bucket_width_), n_buckets_ - 1);  // t in [0, horizon]
+  }
+  void calendar_reset(double dt) {
+    n_buckets_ = std::max(16, n_ / kParticlesPerBucket);
+    inv_bucket_width_ = n_buckets_ / dt;
+    bhead_.assign(n_buckets_, -1);
+    q_.resize(n_);
+    cur_bucket_ = -1;
+    heap_.clear();
+  }
+  void bucket_link(int i, int b) {
+    Queued& qi = q_[i];
+    qi.bucket = b;
+    qi.prev = -1;
+    qi.next = bhead_[b];
+    if (qi.next >= 0) q_[qi.next].prev = i;
+    bhead_[b] = i;
+  }
+  void bucket_unlink(int i) {
+    Queued& qi = q_[i];
+    if (qi.prev >= 0) q_[qi.prev].next = qi.next;
+    else bhead_[qi.bucket] = qi.next;
+    if (qi.next >= 0) q_[qi.next].prev = qi.prev;
+    qi.bucket = -1;
+  }
+  /// The current heap is empty: move the next non-empty bucket into it. false: no event left.
+  bool next_bucket() {
+    while (++cur_bucket_ < n_buckets_) {
+      int i = bhead_[cur_bucket_];
+      if (i < 0) continue;
+      bhead_[cur_bucket_] = -1;
+      for (; i >= 0; i = q_[i].next) {
+        q_[i].bucket = -1;
+        q_[i].hpos = static_cast<int>(heap_.size());
+        heap_.push_back(heap_entry(ev_[i].ev_t, ev_[i].key, i));
       }
-    }
-    if (queue && heap_.size() > 1) {
       for (int k = (static_cast<int>(heap_.size()) - 2) / kArity; k >= 0; --k) sift_down(k);
+      return true;
     }
+    return false;
+  }
+  /// Puts particle i's (new) event time into the calendar, or removes it when it has none.
+  void queue_update(int i) {
+    const double t = ev_[i].ev_t;
+    const bool keep = t <= horizon_;
+    const int b = keep ? bucket_index(t) : -1;
+    if (q_[i].bucket >= 0) {
+      if (b == q_[i].bucket) return;  // unsorted bucket: nothing to reorder
+      bucket_unlink(i);
+    } else if (q_[i].hpos >= 0 && !(keep && b <= cur_bucket_)) {
+      heap_update(i, false);  // leaves the current heap
+    }
+    if (!keep) return;
+    if (b > cur_bucket_) bucket_link(i, b);
+    else heap_update(i, true);  // b < cur_bucket_ cannot happen (events are never earlier than now)
   }
 
   // ---------------------------------------------------------------- indexed 4-ary heap
@@ -893,11 +966,11 @@ class EngineD final : public Engine::Impl {
       const int parent = (k - 1) / kArity;
       if (!less(e, heap_[parent])) break;
       heap_[k] = heap_[parent];
-      hpos_[slot_of_entry(heap_[k])] = k;
+      q_[slot_of_entry(heap_[k])].hpos = k;
       k = parent;
     }
     heap_[k] = e;
-    hpos_[slot_of_entry(e)] = k;
+    q_[slot_of_entry(e)].hpos = k;
   }
   void sift_down(int k) {
     const int size = static_cast<int>(heap_.size());
@@ -926,30 +999,30 @@ class EngineD final : public Engine::Impl {
       }
       if (!less(emin, e)) break;
       heap_[k] = emin;
-      hpos_[slot_of_entry(emin)] = k;
+      q_[slot_of_entry(emin)].hpos = k;
       k = c;
     }
     heap_[k] = e;
-    hpos_[slot_of_entry(e)] = k;
+    q_[slot_of_entry(e)].hpos = k;
   }
-  /// Puts particle i's (new) event time into the heap, or removes it when it has none.
-  void heap_update(int i) {
+  /// Puts particle i's (new) event time into the heap (keep), or removes it from the heap.
+  void heap_update(int i, bool keep) {
     const double t = ev_[i].ev_t;
-    int k = hpos_[i];
+    int k = q_[i].hpos;
     if (k < 0) {
-      if (!(t <= horizon_)) return;
+      if (!keep) return;
       k = static_cast<int>(heap_.size());
       heap_.push_back(heap_entry(t, ev_[i].key, i));
       sift_up(k);
       return;
     }
-    if (!(t <= horizon_)) {  // remove
+    if (!keep) {  // remove
       const HeapEntry last = heap_.back();
       heap_.pop_back();
-      hpos_[i] = -1;
+      q_[i].hpos = -1;
       if (slot_of_entry(last) == i) return;
       heap_[k] = last;
-      hpos_[slot_of_entry(last)] = k;
+      q_[slot_of_entry(last)].hpos = k;
       if (k > 0 && less(last, heap_[(k - 1) / kArity])) sift_up(k);
       else sift_down(k);
       return;
@@ -1147,7 +1220,7 @@ class EngineD final : public Engine::Impl {
         }
         recompute(i, t);
         recompute(j, t);
-        if (cfg.scheduler == Scheduler::EventQueue) heap_update(j);
+        if (cfg.scheduler == Scheduler::EventQueue) queue_update(j);
         return true;
       }
       case kWall: {
@@ -1178,7 +1251,7 @@ class EngineD final : public Engine::Impl {
         if (stats.full_rebuilds != rebuilds) {
           for (int k = 0; k < n_; ++k) recompute(k, t);  // lists were widened: refresh everybody
           if (cfg.scheduler == Scheduler::EventQueue) {
-            for (int k = 0; k < n_; ++k) heap_update(k);
+            for (int k = 0; k < n_; ++k) queue_update(k);
           }
         } else {
           recompute(i, t);
@@ -1191,26 +1264,30 @@ class EngineD final : public Engine::Impl {
     }
   }
 
+  void prefetch_particle(int id) const {
+    __builtin_prefetch(&ev_[id]);
+    __builtin_prefetch(&p_[id]);
+    __builtin_prefetch(&nbr_[static_cast<std::size_t>(id) * cap_]);
+  }
   double run_queue(double dt) {
     long events = 0;
-    while (!heap_.empty()) {
+    while (!heap_.empty() || next_bucket()) {
       const int i = slot_of_entry(heap_.front());
       const double t = ev_[i].ev_t;
       if (!(t <= dt)) break;
-      // The next event is most likely one of the root's children: start loading their data now,
+      // The next event is most likely one of the root's children in the current heap or, when
+      // the heap holds only this one, the first of the next bucket: start loading their data now,
       // it arrives while this event executes (events are scattered in memory by nature).
       const int last_child = std::min(static_cast<int>(heap_.size()) - 1, kArity);
-      for (int c = 1; c <= last_child; ++c) {
-        const int id = slot_of_entry(heap_[c]);
-        __builtin_prefetch(&ev_[id]);
-        __builtin_prefetch(&p_[id]);
-        __builtin_prefetch(&nbr_[static_cast<std::size_t>(id) * cap_]);
+      for (int c = 1; c <= last_child; ++c) prefetch_particle(slot_of_entry(heap_[c]));
+      if (last_child == 0 && cur_bucket_ + 1 < n_buckets_ && bhead_[cur_bucket_ + 1] >= 0) {
+        prefetch_particle(bhead_[cur_bucket_ + 1]);
       }
       bool capped = false;
       const bool done = execute(i, events, capped);
       if (capped) return t;
       if (done) ++events;
-      heap_update(i);
+      queue_update(i);
     }
     return dt;
   }
@@ -1242,14 +1319,17 @@ class EngineD final : public Engine::Impl {
     long escapes = 0;
     // Loop invariants in locals: the stores into the caller's double arrays could alias the
     // engine's own doubles, so the compiler would reload them for every particle.
-    double lo[D], hi[D], len[D];
-    bool flo[D], fhi[D], wrap[D];
+    // A box face that is a wall is an escape bound; the others are at infinity (x < -inf and
+    // x > +inf are false). The loop only keeps the bounding box of the positions (two packed
+    // min/max); the particles are counted one by one only if it crosses a bound (an escape: a bug).
+    double lo[D], hi[D], len[D], esc_lo[D], esc_hi[D];
+    bool wrap[D];
     for (int k = 0; k < D; ++k) {
       lo[k] = lo_[k];
       hi[k] = hi_[k];
       len[k] = len_[k];
-      flo[k] = face_lo_[k];
-      fhi[k] = face_hi_[k];
+      esc_lo[k] = face_lo_[k] ? lo_[k] : -kInf;
+      esc_hi[k] = face_hi_[k] ? hi_[k] : kInf;
       wrap[k] = periodic_[k] && cfg.wrap_positions;
     }
     const bool unwrap = any_periodic_ && !cfg.wrap_positions;
@@ -1259,14 +1339,14 @@ class EngineD final : public Engine::Impl {
     const int* slot = slot_of_.data();
     const Hot* hot = p_.data();
     const Dyn* dyn = dyn_.data();
+    Vec xmin = Vec::Constant(kInf), xmax = Vec::Constant(-kInf);
     for (int i = 0; i < n; ++i) {  // in the caller's order (so are the energy sums)
       const int s = slot[i];
       const Hot& h = hot[s];
       const Dyn& y = dyn[s];
       Vec x = h.x0 + h.v * t_end;
-      for (int k = 0; k < D; ++k) {  // box faces: (x - p).n < 0 is a comparison of one coordinate
-        escapes += (flo[k] & (x[k] < lo[k])) + (fhi[k] & (x[k] > hi[k]));
-      }
+      xmin = xmin.cwiseMin(x);
+      xmax = xmax.cwiseMax(x);
       if (planes) {
         for (std::size_t w = n_faces_; w < walls_.size(); ++w) {
           if ((x - walls_[w].p).dot(walls_[w].n) < 0.0) ++escapes;
@@ -1294,6 +1374,14 @@ class EngineD final : public Engine::Impl {
         ker += 0.5 * inertia * y.w.squaredNorm();
       }
       ket += 0.5 * y.mass * h.v.squaredNorm();
+    }
+    bool outside = false;
+    for (int k = 0; k < D; ++k) outside = outside || xmin[k] < esc_lo[k] || xmax[k] > esc_hi[k];
+    if (outside) {  // box faces: (x - p).n < 0 is a comparison of one coordinate
+      for (int s = 0; s < n; ++s) {
+        const Vec x = hot[s].x0 + hot[s].v * t_end;
+        for (int k = 0; k < D; ++k) escapes += (x[k] < esc_lo[k]) + (x[k] > esc_hi[k]);
+      }
     }
     stats.collisions = stats.pair_collisions + stats.wall_collisions;
     stats.ke_translational = ket;
@@ -1332,7 +1420,17 @@ class EngineD final : public Engine::Impl {
   double inv_cw_[D]{};
   std::vector<int> head_;
   std::vector<HeapEntry> heap_;
-  std::vector<int> hpos_;  // position of each particle in the heap, -1 if absent (compact: sifts touch it)
+  // calendar of the step (see calendar_reset())
+  static constexpr int kParticlesPerBucket = 2;
+  int n_buckets_ = 0, cur_bucket_ = -1;
+  double inv_bucket_width_ = 0.0;
+  std::vector<int> bhead_;   // first particle of each bucket, -1 if empty
+  struct Queued {
+    int hpos = -1;            // position in the current heap, -1 if not there
+    int bucket = -1;          // the particle's bucket, -1: in the current heap or not queued
+    int next = -1, prev = -1;  // bucket list links
+  };
+  std::vector<Queued> q_;  // per slot, one record: an update touches one line of the particle's
   std::vector<int> moved_;
   std::vector<int> cand_;  // rebuild_list(): the new neighbours
   // internal order (slots) against the caller's order, ids and spatial sort

@@ -14,9 +14,6 @@ void validate(const Material& m, const char* prefix) {
   check_range(p + "xi", m.xi, -1.0, 1.0);
 }
 
-double sphere_mass(double density, double radius) {
-  return 4.0 / 3.0 * M_PI * radius * radius * radius * density;
-}
 
 Impulse louge_impulse(const Vec3& n, const Vec3& q, double M, double K, const Material& m) {
   Impulse out;

@@ -273,6 +273,56 @@ TEST(CollisionEngine, ReferenceSchemeGivesSameResult) {
   }
 }
 
+// The event queue is a calendar of buckets over [0, dt] (docs/collision.md, section 4.3): an event
+// at exactly t = dt falls on the end of the last bucket and must still run in this step.
+TEST(CollisionEngine, WallEventAtExactlyTheEndOfTheStepIsExecuted) {
+  // all numbers powers of two: the gap 1 - 0.5 - 0.25 = 0.25 closes at 0.0625 m/s in exactly 4 s
+  const double r = 0.25, v = 0.0625, dt = 4.0, e = 0.5;
+  System s;
+  s.add(Vec3(0.5, 0.5, 0.0), Vec3(v, 0.0, 0.0), r);
+  EngineConfig c = config_for(box(2, 1.0, 1.0, 0, true), Material{}, Material{e, 0.0, 0.0});
+  c.skin = 1.2;  // the path (0.25 m) inside one bounding sphere: no list renewal inside the step
+  Engine eng(c);
+  eng.step(dt, s.arrays());
+  EXPECT_EQ(eng.last().wall_collisions, 1);
+  EXPECT_EQ(eng.last().time_reached, dt);
+  EXPECT_DOUBLE_EQ(s.v[0], -e * v);               // n.q' = -e n.q at t = dt
+  EXPECT_NEAR(s.x[0], 1.0 - r, 1e-15);             // at contact with the xhi face
+  eng.step(dt, s.arrays());                        // and moving away from it in the next step
+  EXPECT_EQ(eng.last().collisions, 0);
+  EXPECT_NEAR(s.x[0], 1.0 - r - e * v * dt, 1e-15);
+}
+
+// Many events per bucket (a dense gas, long steps, few particles per bucket width): the events
+// inside a bucket are ordered by the heap, across buckets by the bucket index. The reference scheme
+// (a linear scan for the earliest event after every event) must give the same trajectories.
+TEST(CollisionEngine, CrowdedCalendarGivesSameResultAsReferenceScheme) {
+  const double r = 5e-4;
+  const Domain d = box(2, 0.016, 0.016, 0, true);
+  System a = lattice_gas(d, r, 2.3 * r, 1.0, 11, 100.0);
+  System b = a;
+  EngineConfig ca = config_for(d, Material{0.9, 0.3, 0.33}, Material{0.8, 0.2, 0.1});
+  EngineConfig cb = ca;
+  cb.scheduler = Scheduler::RecomputeAll;
+  Engine ea(ca), eb(cb);
+  const double dt = 1e-3;  // ~2 diameters of travel per step: several collisions per particle
+  long ncoll = 0;
+  for (int k = 0; k < 3; ++k) {
+    ea.step(dt, a.arrays());
+    eb.step(dt, b.arrays());
+    EXPECT_EQ(ea.last().collisions, eb.last().collisions);
+    ncoll += ea.last().collisions;
+  }
+  // events per bucket: the calendar has max(16, N/2) buckets over dt
+  const double buckets = std::max<double>(16, a.n() / 2);
+  EXPECT_GT(ncoll / 3.0, 4.0 * buckets);
+  for (std::size_t i = 0; i < a.x.size(); ++i) {
+    EXPECT_NEAR(a.x[i], b.x[i], 1e-12);
+    EXPECT_NEAR(a.v[i], b.v[i], 1e-9);
+    EXPECT_NEAR(a.w[i], b.w[i], 1e-5);
+  }
+}
+
 TEST(CollisionEngine, DiagnosticsMatchIndependentSums) {
   const double r = 5e-4;
   const Domain d = box(2, 0.01, 0.01, 0, true);

@@ -8,7 +8,8 @@
 //   for each step: apply the force kick to v yourself, then
 //   const StepStats& s = engine.step(dt, ParticleArrays{n, x, v, omega, radius, mass});
 //
-// Scheduling (docs/collision.md): one predicted event per particle in an indexed 4-ary heap,
+// Scheduling (docs/collision.md): one predicted event per particle in a calendar of the step
+// (buckets over [0, dt], the current one ordered by an indexed 4-ary heap),
 // per-particle event counters for invalidation, Verlet neighbour lists whose validity is kept by
 // per-particle "bounding sphere" exit events (Donev, Torquato & Stillinger 2005), positions kept as
 // delayed states x(t) = x0 + v t, so a collision costs O(log N) and touches only its two partners.

@@ -16,6 +16,8 @@
 //   Then dq = M J + (K - M) (J - n (n.J)),  M = 1/m1 + 1/m2,  K = M + R1^2/I1 + R2^2/I2,
 //   i.e. normal compliance B2 = M and tangential compliance B1 = K (= 7/2 M for homogeneous
 //   spheres, I = m d^2/10).
+#include <cmath>
+
 #include <Eigen/Core>
 #include <Eigen/Geometry>  // cross product
 
@@ -51,7 +53,10 @@ struct Body {
 };
 
 /// Mass of a homogeneous sphere of radius r and density rho: 4/3 pi r^3 rho = pi d^3 rho / 6.
-double sphere_mass(double density, double radius);
+/// Inline: the LIGGGHTS fix evaluates it for every atom at every step.
+inline double sphere_mass(double density, double radius) {
+  return 4.0 / 3.0 * M_PI * radius * radius * radius * density;
+}
 
 /// Result of the impulse computation.
 struct Impulse {
