@@ -4,6 +4,7 @@
 #include <cmath>
 #include <iterator>
 #include <sstream>
+#include <typeinfo>
 #include <utility>
 
 namespace lecosim::coupler {
@@ -116,7 +117,12 @@ Exchange::Exchange(UniformGrid grid, ExchangeConfig config, ExchangeModels model
   cellState_.resize(cells);
   cellSource_.resize(cells);
   batch_ = std::make_unique<Batch>();
-  sharedStencils_ = config_.solidsAveraging == config_.interpolation;
+  // one scheme both ways: the same name and the same class (injected models may differ in class
+  // under one name, which then only labels messages)
+  const AveragingScheme& solids = *models_.solidsAveraging;
+  const AveragingScheme& interpolation = *models_.interpolation;
+  sharedStencils_ = config_.solidsAveraging == config_.interpolation &&
+                    typeid(solids) == typeid(interpolation);
 }
 
 std::size_t Exchange::checkParticles(const ParticlesView& p) const {

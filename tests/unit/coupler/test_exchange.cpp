@@ -389,6 +389,25 @@ TEST(Exchange, CustomModelsCanBeInjected) {
   for (double f : e.particleForce()) EXPECT_EQ(f, 0.0);
 }
 
+TEST(Exchange, InjectedSchemesUnderOneNameAreNotTakenForOne) {
+  // Injected models: the config's names only label messages. Centre counting for the solids and
+  // area weighting for the interpolation, both labelled "areaWeighted", must give what the same
+  // two schemes give when selected by their own names (no weights shared between them).
+  const UniformGrid g = testing::paperGrid();
+  const Particles p = randomParticles(g, 200, dP);
+  const auto u = swirl(g), gradP = uniform(g, {0, -5000, 0});
+  const GasFieldsView gas{u, gradP, {}};
+  Exchange named(g, configWith("A", "centreCounting", "areaWeighted"));
+  named.exchange(p.view(), gas);
+  ExchangeConfig labels = configWith("A", "areaWeighted", "areaWeighted");
+  ExchangeModels models = ExchangeModels::fromConfig(labels);
+  models.solidsAveraging = std::make_unique<CentreCounting>();
+  Exchange injected(g, labels, std::move(models));
+  injected.exchange(p.view(), gas);
+  EXPECT_EQ(injected.gasFraction(), named.gasFraction());
+  EXPECT_EQ(injected.particleForce(), named.particleForce());
+}
+
 TEST(Exchange, DescribeEchoesEveryParameter) {
   ExchangeConfig config;
   config.gasDensity = 1.2;
