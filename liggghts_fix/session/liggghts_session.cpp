@@ -237,11 +237,10 @@ void LiggghtsSession::initialiseVtkOnAllRanks() {
 
 std::array<double, 2> LiggghtsSession::kineticEnergies() const {
   LAMMPS_NS::Atom *atom = impl_->lmp->atom;
-  // summed in ID order, so that it does not depend on LIGGGHTS' storage order (Impl::order)
-  std::vector<int> order, slot;
-  sortById(*atom, order, slot);
+  // summed in ID order, so that it does not depend on LIGGGHTS' storage order; the order the
+  // coupler's copy of this step uses (built once per run())
   double local[2] = {0.0, 0.0};
-  for (const int i : order) {
+  for (const int i : impl_->idOrder()) {
     const double r = atom->radius[i];
     const double m = atom->density[i] * coupler::sphereVolume(2.0 * r);  // the sphere's mass
     const double *v = atom->v[i];
