@@ -114,6 +114,7 @@ EngineConfig bed_config(const Bed& b, Scheduler s, double skin, int friction = 1
 
 struct Figures {
   double coll_per_s = 0, ns_per_coll = 0, rebuild_ms = 0, coll_per_step = 0, step_ms = 0;
+  double event_ns_per_coll = 0, write_back_ms = 0;  // the event phase alone; the copy out per step
 };
 // (scheduler, particles, v_rms in cm/s, skin in % of d, friction, shuffled, sort) -> fastest repetition
 using Key = std::tuple<int, int, int, int, int, int, int>;
@@ -142,7 +143,7 @@ void run_bed(benchmark::State& state, Scheduler sched) {
   if (!sorted) cfg.sort_interval = 0.0;
   Engine eng(cfg);
   long collisions = 0, exits = 0, stale = 0;
-  double t_step = 0, t_rebuild = 0;
+  double t_step = 0, t_rebuild = 0, t_write_back = 0;
   long steps = 0;
   for (auto _ : state) {
     const StepStats& s = eng.step(kDt, bed.arrays());
@@ -152,6 +153,7 @@ void run_bed(benchmark::State& state, Scheduler sched) {
     stale += s.stale_events;
     t_step += s.step_cpu_seconds;
     t_rebuild += s.rebuild_cpu_seconds;
+    t_write_back += s.write_back_cpu_seconds;
     ++steps;
     bed.thermostat();
   }
@@ -159,11 +161,15 @@ void run_bed(benchmark::State& state, Scheduler sched) {
   f.coll_per_s = collisions / t_step;
   f.ns_per_coll = 1e9 * (t_step - t_rebuild) / std::max(collisions, 1L);
   f.rebuild_ms = 1e3 * t_rebuild / steps;
+  f.event_ns_per_coll = 1e9 * (t_step - t_rebuild - t_write_back) / std::max(collisions, 1L);
+  f.write_back_ms = 1e3 * t_write_back / steps;
   f.step_ms = 1e3 * t_step / steps;
   f.coll_per_step = static_cast<double>(collisions) / steps;
   state.counters["coll_per_s"] = f.coll_per_s;
   state.counters["ns_per_coll"] = f.ns_per_coll;
   state.counters["rebuild_ms"] = f.rebuild_ms;
+  state.counters["event_ns_per_coll"] = f.event_ns_per_coll;
+  state.counters["write_back_ms"] = f.write_back_ms;
   state.counters["coll_per_step"] = f.coll_per_step;
   state.counters["exits_per_coll"] = static_cast<double>(exits) / std::max(collisions, 1L);
   state.counters["stale_per_coll"] = static_cast<double>(stale) / std::max(collisions, 1L);
@@ -214,14 +220,15 @@ int main(int argc, char** argv) {
   benchmark::Shutdown();
   std::printf("\nlecosim collision engine, dense 2D bed (area fraction %.2f, d = %.4g m, dt = %g s), CPU time"
               " of one thread, fastest repetition\n", kPhi, kD, kDt);
-  std::printf("%-12s %9s %7s %5s %6s %8s %4s %13s %12s %11s %11s %9s\n", "scheduler", "particles", "v_rms", "skin", "mu",
-              "order", "sort", "collisions/s", "ns/collision", "rebuild ms", "coll./step", "step ms");
+  std::printf("%-12s %9s %7s %5s %6s %8s %4s %13s %12s %11s %11s %9s %13s %13s\n", "scheduler", "particles", "v_rms", "skin", "mu",
+              "order", "sort", "collisions/s", "ns/collision", "rebuild ms", "coll./step", "step ms", "events ns/c.",
+              "write-back ms");
   for (const auto& [key, f] : results()) {
     const auto [sched, n, vrms, skin, friction, shuffled, sorted] = key;
-    std::printf("%-12s %9d %7.2f %5.2f %6s %8s %4s %13.3g %12.0f %11.4f %11.0f %9.3f\n", sched ? "reference" : "event-queue", n,
+    std::printf("%-12s %9d %7.2f %5.2f %6s %8s %4s %13.3g %12.0f %11.4f %11.0f %9.3f %13.0f %13.4f\n", sched ? "reference" : "event-queue", n,
                 vrms / 100.0, skin / 100.0, friction == 1 ? "0.3" : (friction == 2 ? "1e-300" : "0"),
                 shuffled ? "shuffled" : "spatial", sorted ? "on" : "off", f.coll_per_s, f.ns_per_coll, f.rebuild_ms,
-                f.coll_per_step, f.step_ms);
+                f.coll_per_step, f.step_ms, f.event_ns_per_coll, f.write_back_ms);
   }
   const auto q = results().find({0, 3110, 30, 30, 1, 0, 1}), r = results().find({1, 3110, 30, 30, 1, 0, 1});
   if (q != results().end() && r != results().end()) {
@@ -231,8 +238,9 @@ int main(int argc, char** argv) {
   }
   const auto small = results().find({0, 1000, 30, 30, 1, 0, 1}), large = results().find({0, 100000, 30, 30, 1, 0, 1});
   if (small != results().end() && large != results().end()) {
-    std::printf("cost per collision 1e5 / 1e3 particles: %.2f (log N: %.2f)\n", large->second.ns_per_coll / small->second.ns_per_coll,
-                std::log(1e5) / std::log(1e3));
+    std::printf("cost per collision 1e5 / 1e3 particles: %.2f (log N: %.2f); the event phase alone: %.2f\n",
+                large->second.ns_per_coll / small->second.ns_per_coll, std::log(1e5) / std::log(1e3),
+                large->second.event_ns_per_coll / small->second.event_ns_per_coll);
   }
   return 0;
 }

@@ -9,6 +9,7 @@
 #include <cstring>
 #include <iostream>
 #include <sstream>
+#include <new>
 #include <utility>
 
 #include "lecosim/collision/error.hpp"
@@ -74,6 +75,23 @@ struct Engine::Impl {
 
 namespace {
 
+/// Allocator of memory aligned to A bytes (a row of a neighbour list starts a cache line).
+template <class T, std::size_t A>
+struct AlignedAllocator {
+  using value_type = T;
+  AlignedAllocator() = default;
+  template <class U>
+  AlignedAllocator(const AlignedAllocator<U, A>&) {}
+  template <class U>
+  struct rebind {
+    using other = AlignedAllocator<U, A>;
+  };
+  T* allocate(std::size_t n) { return static_cast<T*>(::operator new(n * sizeof(T), std::align_val_t(A))); }
+  void deallocate(T* p, std::size_t) { ::operator delete(p, std::align_val_t(A)); }
+  friend bool operator==(const AlignedAllocator&, const AlignedAllocator&) { return true; }
+  friend bool operator!=(const AlignedAllocator&, const AlignedAllocator&) { return false; }
+};
+
 template <int D>
 class EngineD final : public Engine::Impl {
   using Vec = Eigen::Matrix<double, D, 1>;
@@ -83,37 +101,42 @@ class EngineD final : public Engine::Impl {
     Material m;
     std::string name;
   };
-  /// What a pair prediction reads of a neighbour, in one place (one or two cache lines).
-  struct Hot {
+  // Per-particle data in records of one cache line each (Hot: two in 3D), grouped by who reads
+  // them: an event of particle i reads i's Hot, Ev and list row and its neighbours' Hot; a
+  // collision also reads both partners' Dyn. Beyond the caches an event's accesses go to memory
+  // one line each, so a record never straddles two lines (docs/collision.md, section 4.6).
+  /// What a pair prediction reads of a neighbour (x0, v, r in the first line), and the list centre.
+  struct alignas(64) Hot {
     Vec x0 = Vec::Zero();
     Vec v = Vec::Zero();
     double r = 0.0;
     std::uint32_t cnt = 0;   // event counter: bumped whenever the velocity changes
     int last = kNoPartner;   // last collision partner in this step (wall_code(w) for walls)
+    Vec c = Vec::Zero();     // list centre (bounding sphere of radius skin/2)
   };
-  /// The particle's own data: its predicted event, spin, inertia and per-step bookkeeping.
-  /// The particle's predicted event and what recompute() needs besides the neighbours (32 B).
-  struct Ev {
+  /// The particle's own event: its prediction, list, calendar place and per-step counts.
+  struct alignas(64) Ev {
     double ev_t = kInf;
+    std::uint64_t wmask = 0;  // walls within reach of the bounding sphere
     int partner = 0;
     std::uint32_t pc = 0;  // partner's counter when the event was predicted
+    int key = 0;           // tie-break key: rank of the caller's id, or the caller's index
+    int ncoll = 0;         // collisions in this step
+    int hpos = -1;         // position in the current heap, -1 if not there
+    int bucket = -1;       // calendar bucket, -1: in the current heap or not queued
+    int qnext = -1, qprev = -1;  // bucket list links
     std::uint8_t kind = kNone;
-    int nnb = 0;              // neighbour count
-    int nup = 0;              // the first nup neighbours have larger slots (half list)
-    int key = 0;              // tie-break key: rank of the caller's id, or the caller's index
-    std::uint64_t wmask = 0;  // walls within reach of the bounding sphere
-  };
-  /// What only a collision of the particle needs (64 B).
-  struct Dyn {
-    int ncoll = 0;          // collisions in this step
     bool frozen = false;    // a static body (infinite mass, v = w = 0) for the rest of the step
     bool wakeable = false;  // frozen by the resting-contact rule: a fast impact sets it moving again
-    double tlast = -kInf;   // absolute time of the last collision (TC model)
+  };
+  /// What only a collision of the particle needs.
+  struct alignas(64) Dyn {
+    double tlast = -kInf;  // absolute time of the last collision (TC model)
     double mass = 0.0, inv_m = 0.0, inv_i = 0.0;
     Vec3 w = Vec3::Zero();
   };
+  static_assert(sizeof(Ev) == 64 && sizeof(Dyn) == 64 && sizeof(Hot) == (D == 2 ? 64 : 128), "one line per record");
   struct Link {
-    Vec c = Vec::Zero();      // list centre
     Vec shift = Vec::Zero();  // periodic wraps applied inside this step (undone if !wrap_positions)
     int next = -1, prev = -1, cell = 0;
   };
@@ -209,7 +232,9 @@ class EngineD final : public Engine::Impl {
     } else {
       t_end = run_reference(dt);
     }
+    const double cpu_write_back = thread_cpu_seconds();
     write_back(p, t_end);
+    stats.write_back_cpu_seconds = thread_cpu_seconds() - cpu_write_back;
     stats.time_reached = t_end;
     total_collisions += stats.collisions;
     if (stats.frozen_particles > 0) {
@@ -352,17 +377,17 @@ class EngineD final : public Engine::Impl {
         y.w = Vec3(p.omega[3 * i], p.omega[3 * i + 1], p.omega[3 * i + 2]);
       }
       h.last = kNoPartner;
-      y.ncoll = 0;
-      y.frozen = false;
-      y.wakeable = false;
-      Link& l = link_[s];
-      if (any_periodic_) l.shift = Vec::Zero();
+      Ev& e = ev_[s];
+      e.ncoll = 0;
+      e.frozen = false;
+      e.wakeable = false;
+      if (any_periodic_) link_[s].shift = Vec::Zero();
       if (full) continue;
-      Vec d = h.x0 - l.c;
+      Vec d = h.x0 - h.c;
       if (d.squaredNorm() <= h2_) continue;
       min_image(d);
       if (d.squaredNorm() <= h2_) {
-        l.c = h.x0 - d;  // the caller wrapped the particle: follow it with its centre
+        h.c = h.x0 - d;  // the caller wrapped the particle: follow it with its centre
         continue;
       }
       moved_[moved++] = s;
@@ -389,7 +414,7 @@ class EngineD final : public Engine::Impl {
     for (int i = 0; i < n_; ++i) {
       const Hot& h = p_[i];
       const Vec end = h.x0 + h.v * dt;
-      if ((end - link_[i].c).squaredNorm() < h2_) continue;  // inside at dt, hence all the step (convexity)
+      if ((end - p_[i].c).squaredNorm() < h2_) continue;  // inside at dt, hence all the step (convexity)
       if (!(h.v.squaredNorm() * dt * dt < h2_)) continue;   // too fast to stay in any sphere: exit events
       moved_[m++] = i;
     }
@@ -456,7 +481,6 @@ class EngineD final : public Engine::Impl {
     ev_.assign(n, Ev{});
     dyn_.assign(n, Dyn{});
     link_.assign(n, Link{});
-    q_.assign(n, Queued{});
     heap_.clear();
     heap_.reserve(n);
     moved_.assign(n, 0);
@@ -497,11 +521,11 @@ class EngineD final : public Engine::Impl {
     }
     for (int k = 0; k < D; ++k) inv_cw_[k] = nc_[k] / len_[k];
     head_.assign(total, -1);
-    if (cap_ == 0) cap_ = (D == 2) ? 12 : 32;
+    if (stride_ == 0) set_stride(D == 2 ? 16 : 32);
   }
 
   void cell_insert(int i) {
-    const int c = cell_of(link_[i].c);
+    const int c = cell_of(p_[i].c);
     link_[i].cell = c;
     link_[i].prev = -1;
     link_[i].next = head_[c];
@@ -515,7 +539,7 @@ class EngineD final : public Engine::Impl {
   }
 
   bool within_cutoff(int i, int j) const {
-    Vec d = link_[j].c - link_[i].c;
+    Vec d = p_[j].c - p_[i].c;
     min_image(d);
     const double s = p_[i].r + p_[j].r + skin_;
     return d.squaredNorm() <= s * s;
@@ -525,7 +549,7 @@ class EngineD final : public Engine::Impl {
     std::uint64_t m = 0;
     const double reach = std::sqrt(h2_) * (1.0 + 1e-9) + 1e-12 * p_[i].r;
     for (std::size_t w = 0; w < walls_.size(); ++w) {
-      const double dist = (link_[i].c - walls_[w].p).dot(walls_[w].n) - p_[i].r;
+      const double dist = (p_[i].c - walls_[w].p).dot(walls_[w].n) - p_[i].r;
       if (dist <= reach) m |= (std::uint64_t{1} << w);
     }
     return m;
@@ -547,7 +571,7 @@ class EngineD final : public Engine::Impl {
     setup_grid();
     for (int i = 0; i < n_; ++i) {
       wrap_into_box(i, 0.0);
-      link_[i].c = p_[i].x0;
+      p_[i].c = p_[i].x0;
     }
     if (cfg.sort_interval > 0.0) spatial_sort(/*lists_built=*/false);
     build_lists_from_centres();
@@ -575,7 +599,7 @@ class EngineD final : public Engine::Impl {
     updates_since_sort_ = 0;
     order_.resize(n_);
     for (int s = 0; s < n_; ++s) {
-      order_[s] = {(static_cast<std::uint64_t>(cell_of(link_[s].c)) << 32) | static_cast<std::uint32_t>(ev_[s].key), s};
+      order_[s] = {(static_cast<std::uint64_t>(cell_of(p_[s].c)) << 32) | static_cast<std::uint32_t>(ev_[s].key), s};
     }
     std::sort(order_.begin(), order_.end());
     bool identity = true;
@@ -593,21 +617,22 @@ class EngineD final : public Engine::Impl {
     for (int a = 0; a < n_; ++a) slot_of_[caller_of_[a]] = a;
     if (!lists_built) return;
     // neighbour lists: rows moved to their new slots, entries renamed, partitions redone
-    tmp_int_.resize(nbr_.size());
-    const std::size_t cap = static_cast<std::size_t>(cap_);
+    tmp_nbr_.resize(nbr_.size());
+    const std::size_t stride = static_cast<std::size_t>(stride_);
     for (int a = 0; a < n_; ++a) {
-      const int* from = &nbr_[static_cast<std::size_t>(order_[a].second) * cap];
-      int* to = &tmp_int_[static_cast<std::size_t>(a) * cap];
-      const int nnb = ev_[a].nnb;
-      int up = 0, down = nnb;
-      for (int k = 0; k < nnb; ++k) {  // larger slots first (half list), smaller ones from the end
+      const int* from = &nbr_[static_cast<std::size_t>(order_[a].second) * stride];
+      int* to = &tmp_nbr_[static_cast<std::size_t>(a) * stride];
+      const int nnb = from[kNnb];
+      int up = kFirst, down = kFirst + nnb;
+      for (int k = kFirst; k < kFirst + nnb; ++k) {  // larger slots first (half list), smaller ones from the end
         const int b = newslot_[from[k]];
         if (b > a) to[up++] = b;
         else to[--down] = b;
       }
-      ev_[a].nup = up;
+      to[kNnb] = nnb;
+      to[kNup] = up - kFirst;
     }
-    nbr_.swap(tmp_int_);
+    nbr_.swap(tmp_nbr_);
     std::fill(head_.begin(), head_.end(), -1);
     for (int a = n_ - 1; a >= 0; --a) cell_insert(a);  // each cell list in slot order
   }
@@ -622,14 +647,13 @@ class EngineD final : public Engine::Impl {
     for (;;) {
       std::fill(head_.begin(), head_.end(), -1);
       for (int i = 0; i < n_; ++i) cell_insert(i);
-      nbr_.assign(static_cast<std::size_t>(n_) * cap_, 0);
-      for (Ev& e : ev_) e.nnb = e.nup = 0;
+      nbr_.assign(static_cast<std::size_t>(n_) * stride_, 0);  // every count zero
       bool overflow = false;
       for (int i = 0; i < n_ && !overflow; ++i) {
-        for_each_near_cell(link_[i].c, [&](int cell) {
+        for_each_near_cell(p_[i].c, [&](int cell) {
           for (int j = head_[cell]; j >= 0 && !overflow; j = link_[j].next) {
             if (j <= i || !within_cutoff(i, j)) continue;
-            if (ev_[i].nnb == cap_ || ev_[j].nnb == cap_) {
+            if (row(i)[kNnb] == cap_ || row(j)[kNnb] == cap_) {
               overflow = true;
               break;
             }
@@ -639,7 +663,7 @@ class EngineD final : public Engine::Impl {
         });
       }
       if (!overflow) break;
-      cap_ *= 2;
+      set_stride(2 * stride_);
     }
     for (int i = 0; i < n_; ++i) ev_[i].wmask = wall_mask(i);
   }
@@ -649,28 +673,30 @@ class EngineD final : public Engine::Impl {
   // Without branches (b > a is a coin toss): an "up" b takes the place of the first "down" entry,
   // which moves to the end; a "down" b goes to the end.
   void add_neighbour(int a, int b) {  // capacity checked by the caller
-    int* l = &nbr_[static_cast<std::size_t>(a) * cap_];
-    Ev& e = ev_[a];
+    int* r = row(a);
+    int* l = r + kFirst;
+    const int nnb = r[kNnb], nup = r[kNup];
     const int up = b > a;
-    const int first_down = e.nup < e.nnb ? l[e.nup] : b;
-    l[e.nnb] = up ? first_down : b;
-    l[e.nup] = up ? b : first_down;
-    e.nup += up;
-    ++e.nnb;
+    const int first_down = nup < nnb ? l[nup] : b;
+    l[nnb] = up ? first_down : b;
+    l[nup] = up ? b : first_down;
+    r[kNup] = nup + up;
+    r[kNnb] = nnb + 1;
   }
   void remove_neighbour(int a, int b) {
-    int* l = &nbr_[static_cast<std::size_t>(a) * cap_];
-    Ev& e = ev_[a];
-    for (int k = 0; k < e.nnb; ++k) {
+    int* r = row(a);
+    int* l = r + kFirst;
+    const int nnb = r[kNnb], nup = r[kNup];
+    for (int k = 0; k < nnb; ++k) {
       if (l[k] != b) continue;
-      if (k < e.nup) {  // fill the hole with the last "up" entry, that one's slot with the last entry
-        l[k] = l[e.nup - 1];
-        l[e.nup - 1] = l[e.nnb - 1];
-        --e.nup;
+      if (k < nup) {  // fill the hole with the last "up" entry, that one's slot with the last entry
+        l[k] = l[nup - 1];
+        l[nup - 1] = l[nnb - 1];
+        r[kNup] = nup - 1;
       } else {
-        l[k] = l[e.nnb - 1];
+        l[k] = l[nnb - 1];
       }
-      --e.nnb;
+      r[kNnb] = nnb - 1;
       return;
     }
     assert(false && "neighbour lists must be symmetric");
@@ -681,23 +707,23 @@ class EngineD final : public Engine::Impl {
   void rebuild_list(int i, double t, double lead = 0.0) {
     wrap_into_box(i, t);
     const Vec xi = pos(i, t + lead);
-    const int* li = &nbr_[static_cast<std::size_t>(i) * cap_];
-    for (int k = 0; k < ev_[i].nnb; ++k) remove_neighbour(li[k], i);
-    ev_[i].nnb = ev_[i].nup = 0;
+    int* ri = row(i);
+    for (int k = kFirst; k < kFirst + ri[kNnb]; ++k) remove_neighbour(ri[k], i);
+    ri[kNnb] = ri[kNup] = 0;
     cell_remove(i);
-    link_[i].c = xi;
+    p_[i].c = xi;
     cell_insert(i);
     // candidates collected without a branch on the distance test, then added
     int nc = 0;
     int* cand = cand_.data();
-    for_each_near_cell(link_[i].c, [&](int cell) {
+    for_each_near_cell(p_[i].c, [&](int cell) {
       for (int j = head_[cell]; j >= 0; j = link_[j].next) {
         cand[nc] = j;
         nc += (j != i) & within_cutoff(i, j);
       }
     });
     bool overflow = nc > cap_;
-    for (int k = 0; k < nc; ++k) overflow |= ev_[cand[k]].nnb == cap_;
+    for (int k = 0; k < nc; ++k) overflow |= row(cand[k])[kNnb] == cap_;
     if (!overflow) {
       for (int k = 0; k < nc; ++k) {
         add_neighbour(i, cand[k]);
@@ -705,7 +731,7 @@ class EngineD final : public Engine::Impl {
       }
     }
     if (overflow) {  // a denser neighbourhood than ever before: wider lists for everybody
-      cap_ *= 2;
+      set_stride(2 * stride_);
       build_lists_from_centres();
       ++stats.full_rebuilds;
     } else {
@@ -729,9 +755,9 @@ class EngineD final : public Engine::Impl {
         }
       }
       if (cfg.overlap != OverlapPolicy::Error) continue;
-      const int* li = &nbr_[static_cast<std::size_t>(i) * cap_];
-      for (int k = 0; k < ev_[i].nnb; ++k) {
-        const int j = li[k];
+      const int* ri = row(i);
+      for (int k = kFirst; k < kFirst + ri[kNnb]; ++k) {
+        const int j = ri[k];
         if (j <= i) continue;
         Vec d = p_[j].x0 - p_[i].x0;
         min_image(d);
@@ -783,7 +809,7 @@ class EngineD final : public Engine::Impl {
   double predict_exit(int i, double t) const {
     const double vv = p_[i].v.squaredNorm();
     if (vv == 0.0) return kInf;
-    const Vec d = pos(i, t) - link_[i].c;
+    const Vec d = pos(i, t) - p_[i].c;
     const double b = d.dot(p_[i].v);
     const double cc = d.squaredNorm() - h2_;
     if (cc >= 0.0) return t;
@@ -805,10 +831,10 @@ class EngineD final : public Engine::Impl {
     double best = horizon_;
     Kind kind = kNone;
     int partner = 0;
-    const int* li = &nbr_[static_cast<std::size_t>(i) * cap_];
+    const int* li = row(i) + kFirst;
     const Hot a = p_[i];
     const double T = horizon_ - t;
-    const int nnb = ev_[i].nnb;
+    const int nnb = row(i)[kNnb];
     for (int k = 0; k < nnb; ++k) {
       const int j = li[k];
       const double tt = pair_time<false>(a, p_[j], t, T);
@@ -831,7 +857,7 @@ class EngineD final : public Engine::Impl {
     }
     // No exit before `best` if the particle is still in its sphere then (convexity, as in
     // predict_all()): the exact exit time with its square root and division only when needed.
-    if (!((p_[i].x0 + p_[i].v * best - link_[i].c).squaredNorm() < h2_)) {
+    if (!((p_[i].x0 + p_[i].v * best - p_[i].c).squaredNorm() < h2_)) {
       const double te = predict_exit(i, t);
       if (te < best) {
         best = te;
@@ -855,13 +881,13 @@ class EngineD final : public Engine::Impl {
     // One pass in slot order: when particle i is reached, every pair (k, i) with k < i has been
     // predicted already, so after its own pairs (j > i), walls and exit its event is final.
     for (int i = 0; i < n_; ++i) {
-      const int* li = &nbr_[static_cast<std::size_t>(i) * cap_];
+      const int* li = row(i) + kFirst;
       Ev& ei = ev_[i];
 #ifndef NDEBUG
-      for (int k = 0; k < ei.nnb; ++k) assert((k < ei.nup) == (li[k] > i) && "list partition");
+      for (int k = 0; k < row(i)[kNnb]; ++k) assert((k < row(i)[kNup]) == (li[k] > i) && "list partition");
 #endif
       const Hot a = p_[i];
-      const int nup = ei.nup;
+      const int nup = row(i)[kNup];
       for (int k = 0; k < nup; ++k) {  // j > i: each pair once
         const int j = li[k];
         const double tt = pair_time<true>(a, p_[j], 0.0, dt);
@@ -878,14 +904,14 @@ class EngineD final : public Engine::Impl {
       }
       // |x + v t - c|^2 is convex in t, so the particle stays in its sphere (|x - c| < skin/2)
       // until dt if it is inside at dt: no exit within the step, no square root or division
-      if (!((p_[i].x0 + p_[i].v * dt - link_[i].c).squaredNorm() < h2_)) {
+      if (!((p_[i].x0 + p_[i].v * dt - p_[i].c).squaredNorm() < h2_)) {
         const double te = predict_exit(i, 0.0);
         if (te <= dt && te < ei.ev_t) set_event(i, te, kExit, 0, 0);
       }
       if (!queue) continue;
-      q_[i].hpos = -1;
+      ev_[i].hpos = -1;
       if (ei.ev_t <= dt) bucket_link(i, bucket_index(ei.ev_t));
-      else q_[i].bucket = -1;
+      else ev_[i].bucket = -1;
     }
   }
 
@@ -906,23 +932,22 @@ class EngineD final : public Engine::Impl {
     n_buckets_ = std::max(16, n_ / kParticlesPerBucket);
     inv_bucket_width_ = n_buckets_ / dt;
     bhead_.assign(n_buckets_, -1);
-    q_.resize(n_);
     cur_bucket_ = -1;
     heap_.clear();
   }
   void bucket_link(int i, int b) {
-    Queued& qi = q_[i];
+    Ev& qi = ev_[i];
     qi.bucket = b;
-    qi.prev = -1;
-    qi.next = bhead_[b];
-    if (qi.next >= 0) q_[qi.next].prev = i;
+    qi.qprev = -1;
+    qi.qnext = bhead_[b];
+    if (qi.qnext >= 0) ev_[qi.qnext].qprev = i;
     bhead_[b] = i;
   }
   void bucket_unlink(int i) {
-    Queued& qi = q_[i];
-    if (qi.prev >= 0) q_[qi.prev].next = qi.next;
-    else bhead_[qi.bucket] = qi.next;
-    if (qi.next >= 0) q_[qi.next].prev = qi.prev;
+    Ev& qi = ev_[i];
+    if (qi.qprev >= 0) ev_[qi.qprev].qnext = qi.qnext;
+    else bhead_[qi.bucket] = qi.qnext;
+    if (qi.qnext >= 0) ev_[qi.qnext].qprev = qi.qprev;
     qi.bucket = -1;
   }
   /// The current heap is empty: move the next non-empty bucket into it. false: no event left.
@@ -931,9 +956,9 @@ class EngineD final : public Engine::Impl {
       int i = bhead_[cur_bucket_];
       if (i < 0) continue;
       bhead_[cur_bucket_] = -1;
-      for (; i >= 0; i = q_[i].next) {
-        q_[i].bucket = -1;
-        q_[i].hpos = static_cast<int>(heap_.size());
+      for (; i >= 0; i = ev_[i].qnext) {
+        ev_[i].bucket = -1;
+        ev_[i].hpos = static_cast<int>(heap_.size());
         heap_.push_back(heap_entry(ev_[i].ev_t, ev_[i].key, i));
       }
       for (int k = (static_cast<int>(heap_.size()) - 2) / kArity; k >= 0; --k) sift_down(k);
@@ -946,10 +971,10 @@ class EngineD final : public Engine::Impl {
     const double t = ev_[i].ev_t;
     const bool keep = t <= horizon_;
     const int b = keep ? bucket_index(t) : -1;
-    if (q_[i].bucket >= 0) {
-      if (b == q_[i].bucket) return;  // unsorted bucket: nothing to reorder
+    if (ev_[i].bucket >= 0) {
+      if (b == ev_[i].bucket) return;  // unsorted bucket: nothing to reorder
       bucket_unlink(i);
-    } else if (q_[i].hpos >= 0 && !(keep && b <= cur_bucket_)) {
+    } else if (ev_[i].hpos >= 0 && !(keep && b <= cur_bucket_)) {
       heap_update(i, false);  // leaves the current heap
     }
     if (!keep) return;
@@ -966,11 +991,11 @@ class EngineD final : public Engine::Impl {
       const int parent = (k - 1) / kArity;
       if (!less(e, heap_[parent])) break;
       heap_[k] = heap_[parent];
-      q_[slot_of_entry(heap_[k])].hpos = k;
+      ev_[slot_of_entry(heap_[k])].hpos = k;
       k = parent;
     }
     heap_[k] = e;
-    q_[slot_of_entry(e)].hpos = k;
+    ev_[slot_of_entry(e)].hpos = k;
   }
   void sift_down(int k) {
     const int size = static_cast<int>(heap_.size());
@@ -999,16 +1024,16 @@ class EngineD final : public Engine::Impl {
       }
       if (!less(emin, e)) break;
       heap_[k] = emin;
-      q_[slot_of_entry(emin)].hpos = k;
+      ev_[slot_of_entry(emin)].hpos = k;
       k = c;
     }
     heap_[k] = e;
-    q_[slot_of_entry(e)].hpos = k;
+    ev_[slot_of_entry(e)].hpos = k;
   }
   /// Puts particle i's (new) event time into the heap (keep), or removes it from the heap.
   void heap_update(int i, bool keep) {
     const double t = ev_[i].ev_t;
-    int k = q_[i].hpos;
+    int k = ev_[i].hpos;
     if (k < 0) {
       if (!keep) return;
       k = static_cast<int>(heap_.size());
@@ -1019,10 +1044,10 @@ class EngineD final : public Engine::Impl {
     if (!keep) {  // remove
       const HeapEntry last = heap_.back();
       heap_.pop_back();
-      q_[i].hpos = -1;
+      ev_[i].hpos = -1;
       if (slot_of_entry(last) == i) return;
       heap_[k] = last;
-      q_[slot_of_entry(last)].hpos = k;
+      ev_[slot_of_entry(last)].hpos = k;
       if (k > 0 && less(last, heap_[(k - 1) / kArity])) sift_up(k);
       else sift_down(k);
       return;
@@ -1052,13 +1077,13 @@ class EngineD final : public Engine::Impl {
   }
   /// A frozen particle is an obstacle of infinite mass (velocity zero) for the rest of the step.
   Body body(int i) const {
-    return dyn_[i].frozen ? Body{0.0, p_[i].r, 0.0} : Body{dyn_[i].inv_m, p_[i].r, dyn_[i].inv_i};
+    return ev_[i].frozen ? Body{0.0, p_[i].r, 0.0} : Body{dyn_[i].inv_m, p_[i].r, dyn_[i].inv_i};
   }
   void count_collision(int i) {
-    ++dyn_[i].ncoll;
-    if (dyn_[i].frozen) return;  // its velocity did not change: the partners' predictions stay valid
+    ++ev_[i].ncoll;
+    if (ev_[i].frozen) return;  // its velocity did not change: the partners' predictions stay valid
     ++p_[i].cnt;
-    stats.max_collisions_one_particle = std::max<long>(stats.max_collisions_one_particle, dyn_[i].ncoll);
+    stats.max_collisions_one_particle = std::max<long>(stats.max_collisions_one_particle, ev_[i].ncoll);
   }
 
   void do_pair(int i, int j, double t) {
@@ -1123,7 +1148,7 @@ class EngineD final : public Engine::Impl {
   /// part of the test: inside a TC sequence collisions are frictionless, so a spin picked up
   /// earlier is never damped, and a spinning particle would otherwise rattle in its cage forever.
   bool slow(int i) const {
-    return rest_v2_ > 0.0 && !dyn_[i].frozen && p_[i].v.squaredNorm() < rest_v2_;
+    return rest_v2_ > 0.0 && !ev_[i].frozen && p_[i].v.squaredNorm() < rest_v2_;
   }
   /// A slow particle hit a static body (wall, or a particle at rest): the impact ends its motion
   /// for the rest of the step (normal and tangential contact velocity both zero, so e = 0 and full
@@ -1135,8 +1160,8 @@ class EngineD final : public Engine::Impl {
     p_[i].v = Vec::Zero();
     p_[i].x0 = xi;
     dyn_[i].w = Vec3::Zero();
-    dyn_[i].frozen = true;
-    dyn_[i].wakeable = true;
+    ev_[i].frozen = true;
+    ev_[i].wakeable = true;
     p_[i].last = partner;
     dyn_[i].tlast = time + t;
     ++stats.resting_particles;
@@ -1144,9 +1169,9 @@ class EngineD final : public Engine::Impl {
   /// A particle at rest is hit by one that is not slow: it takes part in the collision as a free
   /// body again (v = w = 0 until the impulse), which conserves momentum.
   void wake_if_resting(int i) {
-    if (!dyn_[i].frozen || !dyn_[i].wakeable) return;
-    dyn_[i].frozen = false;
-    dyn_[i].wakeable = false;
+    if (!ev_[i].frozen || !ev_[i].wakeable) return;
+    ev_[i].frozen = false;
+    ev_[i].wakeable = false;
     ++stats.woken_particles;
   }
 
@@ -1154,12 +1179,12 @@ class EngineD final : public Engine::Impl {
   /// It is brought to rest and acts as an obstacle of infinite mass until the end of the step
   /// (a resting contact that a hard-sphere model can only resolve by a collision sequence).
   bool freeze_if_capped(int i, double t) {
-    if (dyn_[i].frozen || dyn_[i].ncoll < cfg.max_collisions_per_particle) return false;
+    if (ev_[i].frozen || ev_[i].ncoll < cfg.max_collisions_per_particle) return false;
     const Vec xi = pos(i, t);
     p_[i].v = Vec::Zero();
     p_[i].x0 = xi;
     dyn_[i].w = Vec3::Zero();
-    dyn_[i].frozen = true;
+    ev_[i].frozen = true;
     ++p_[i].cnt;
     p_[i].last = kNoPartner;  // its velocity changed: the last partner may run into it again
     ++stats.frozen_particles;
@@ -1206,10 +1231,10 @@ class EngineD final : public Engine::Impl {
         const bool froze_i = freeze_if_capped(i, t);
         const bool froze_j = freeze_if_capped(j, t);
         if (!froze_i && !froze_j) {  // else re-predict: one partner is static now
-          if (dyn_[j].frozen && slow(i)) {
+          if (ev_[j].frozen && slow(i)) {
             come_to_rest(i, j, t);
             ++stats.pair_collisions;
-          } else if (dyn_[i].frozen && slow(j)) {
+          } else if (ev_[i].frozen && slow(j)) {
             come_to_rest(j, i, t);
             ++stats.pair_collisions;
           } else {
@@ -1267,7 +1292,7 @@ class EngineD final : public Engine::Impl {
   void prefetch_particle(int id) const {
     __builtin_prefetch(&ev_[id]);
     __builtin_prefetch(&p_[id]);
-    __builtin_prefetch(&nbr_[static_cast<std::size_t>(id) * cap_]);
+    __builtin_prefetch(row(id));
   }
   double run_queue(double dt) {
     long events = 0;
@@ -1411,8 +1436,18 @@ class EngineD final : public Engine::Impl {
   std::vector<Ev> ev_;
   std::vector<Dyn> dyn_;
   std::vector<Link> link_;  // list centre and cell membership
-  std::vector<int> nbr_;  // neighbour lists, stride cap_
-  int cap_ = 0;
+  // Neighbour lists, one row of stride_ ints per slot, 64-byte aligned: [kNnb] the count, [kNup]
+  // how many of the first entries have larger slots (half list), then the entries. The counts sit
+  // in the row, so adding a particle to a neighbour's list touches that one line only.
+  static constexpr int kNnb = 0, kNup = 1, kFirst = 2;
+  std::vector<int, AlignedAllocator<int, 64>> nbr_, tmp_nbr_;
+  int stride_ = 0, cap_ = 0;  // cap_ = stride_ - kFirst entries
+  void set_stride(int stride) {
+    stride_ = stride;
+    cap_ = stride - kFirst;
+  }
+  int* row(int i) { return nbr_.data() + static_cast<std::size_t>(i) * stride_; }
+  const int* row(int i) const { return nbr_.data() + static_cast<std::size_t>(i) * stride_; }
   double skin_ = 0.0, h2_ = 0.0, horizon_ = 0.0;
   long cap_total_ = 0;  // events per step before the total cap (max_events_per_particle x max(N, 10))
   // cell grid of the list centres (doubly linked lists per cell)
@@ -1425,12 +1460,6 @@ class EngineD final : public Engine::Impl {
   int n_buckets_ = 0, cur_bucket_ = -1;
   double inv_bucket_width_ = 0.0;
   std::vector<int> bhead_;   // first particle of each bucket, -1 if empty
-  struct Queued {
-    int hpos = -1;            // position in the current heap, -1 if not there
-    int bucket = -1;          // the particle's bucket, -1: in the current heap or not queued
-    int next = -1, prev = -1;  // bucket list links
-  };
-  std::vector<Queued> q_;  // per slot, one record: an update touches one line of the particle's
   std::vector<int> moved_;
   std::vector<int> cand_;  // rebuild_list(): the new neighbours
   // internal order (slots) against the caller's order, ids and spatial sort

@@ -144,6 +144,7 @@ struct StepStats {
   double step_seconds = 0.0;     ///< wall-clock time of the whole step
   double rebuild_cpu_seconds = 0.0;  ///< the same two as CPU time of the calling thread
   double step_cpu_seconds = 0.0;
+  double write_back_cpu_seconds = 0.0;  ///< CPU time of the copy out (positions, energies, escape check)
 };
 
 class Engine {
