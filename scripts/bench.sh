@@ -10,8 +10,21 @@ for exe in "$LECOSIM_BUILD"/bench/*/bench_*; do
   [ -x "$exe" ] || continue
   found=1
   name=$(basename "$exe")
+  if [ "$name" = bench_resting_bed ]; then  # needs a LIGGGHTS data file: docs/collision.md, section 7
+    say "skipping $name (run it by hand on a data file: $exe FILE.data --compare)"
+    continue
+  fi
   say "benchmark $name"
-  "$exe" "$@" | tee "$out/$name.txt" || die "$name failed"
+  if [ "$name" = bench_collision ]; then  # JSON as well, for the scaling figure below
+    "$exe" --benchmark_out="$out/$name.json" --benchmark_out_format=json "$@" | tee "$out/$name.txt" \
+      || die "$name failed"
+  else
+    "$exe" "$@" | tee "$out/$name.txt" || die "$name failed"
+  fi
 done
+if [ -s "$out/bench_collision.json" ]; then
+  "$(lecosim_python)" "$LECOSIM_ROOT/bench/collision/plot_scaling.py" "$out/bench_collision.json" \
+    -o "$out/collision_scaling.png" || die "plot_scaling.py failed on $out/bench_collision.json"
+fi
 [ $found -eq 1 ] || die "no benchmark programs in $LECOSIM_BUILD/bench (is libbenchmark-dev installed?)"
 say "results in $out"

@@ -1,0 +1,46 @@
+#!/usr/bin/python3
+"""bench/collision/plot_scaling.py on synthetic bench_collision JSON: the growth it prints is the
+ratio of the event-phase costs given to it (the fastest of repeated rows per size), the figure is
+written, and a file without size-sweep rows is refused with a message naming it."""
+import json
+import math
+import os
+import subprocess
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+SCRIPT = os.path.join(HERE, "..", "..", "..", "bench", "collision", "plot_scaling.py")
+out = sys.argv[1] if len(sys.argv) > 1 else "."
+os.makedirs(out, exist_ok=True)
+
+
+def row(n, total, events, name_tail="30/30/1/0/1/iterations:300/manual_time"):
+    return {"name": f"BM_EventQueue/{n}/{name_tail}", "run_type": "iteration",
+            "ns_per_coll": total, "event_ns_per_coll": events}
+
+
+# two repetitions at 1e3 (the faster one counts), one at 1e4 and 1e5, and rows of other
+# benchmarks (another skin, the reference scheme) that must be ignored
+events = {1000: 300.0, 10000: 410.0, 100000: 620.0}
+rows = [row(1000, 330.0, 300.0), row(1000, 390.0, 350.0), row(10000, 450.0, 410.0),
+        row(100000, 700.0, 620.0), row(100000, 50.0, 40.0, "30/10/1/0/1/iterations:300/manual_time"),
+        {"name": "BM_Reference/3110/30/30/1/0/1/iterations:10/manual_time", "run_type": "iteration",
+         "ns_per_coll": 1e5, "event_ns_per_coll": 1e5}]
+good = os.path.join(out, "sweep.json")
+with open(good, "w") as f:
+    json.dump({"benchmarks": rows}, f)
+png = os.path.join(out, "scaling.png")
+if os.path.exists(png):
+    os.remove(png)
+r = subprocess.run([sys.executable, SCRIPT, good, "-o", png], capture_output=True, text=True)
+assert r.returncode == 0, r.stderr
+expected = f"event phase 100000/1000 = {events[100000] / events[1000]:.2f} (log N: {math.log(1e5) / math.log(1e3):.2f})"
+assert expected in r.stdout, (expected, r.stdout)
+assert os.path.getsize(png) > 1000, "figure not written"
+
+bad = os.path.join(out, "no_sweep.json")
+with open(bad, "w") as f:
+    json.dump({"benchmarks": rows[-2:]}, f)
+r = subprocess.run([sys.executable, SCRIPT, bad, "-o", png], capture_output=True, text=True)
+assert r.returncode != 0 and "no size-sweep rows" in r.stderr and "no_sweep.json" in r.stderr, (r.returncode, r.stderr)
+print("plot_scaling: growth", expected, "; bad input refused:", r.stderr.strip())
