@@ -5,6 +5,7 @@
 #include <limits>
 #include <numeric>
 #include <string>
+#include <utility>
 
 #include "lecosim/collision/engine.hpp"
 #include "lecosim/collision/error.hpp"
@@ -26,6 +27,22 @@ EngineConfig config_for(const Domain& d, Material pp = Material{}, Material pw =
   return c;
 }
 const Material kElasticSmooth{1.0, 0.0, 0.0};
+
+/// The event queue and the paper's scheme (RecomputeAll) on the same frictional materials.
+std::pair<EngineConfig, EngineConfig> queue_and_reference(const Domain& d) {
+  EngineConfig queue = config_for(d, Material{0.9, 0.3, 0.33}, Material{0.8, 0.2, 0.1});
+  EngineConfig reference = queue;
+  reference.scheduler = Scheduler::RecomputeAll;
+  return {queue, reference};
+}
+/// Same trajectories up to round-off of the different event bookkeeping.
+void expect_same_state(const System& a, const System& b) {
+  for (std::size_t i = 0; i < a.x.size(); ++i) {
+    EXPECT_NEAR(a.x[i], b.x[i], 1e-12);
+    EXPECT_NEAR(a.v[i], b.v[i], 1e-9);
+    EXPECT_NEAR(a.w[i], b.w[i], 1e-5);
+  }
+}
 }  // namespace
 
 TEST(CollisionPairTime, Eq23Roots) {
@@ -251,9 +268,7 @@ TEST(CollisionEngine, ReferenceSchemeGivesSameResult) {
     const Domain d = dim == 2 ? box(2, 0.012, 0.01, 0, true) : box(3, 0.006, 0.006, 0.006, true);
     System a = lattice_gas(d, r, 2.3 * r, 0.6, 77, 100.0);
     System b = a;
-    EngineConfig ca = config_for(d, Material{0.9, 0.3, 0.33}, Material{0.8, 0.2, 0.1});
-    EngineConfig cb = ca;
-    cb.scheduler = Scheduler::RecomputeAll;
+    const auto [ca, cb] = queue_and_reference(d);
     Engine ea(ca), eb(cb);
     long ncoll = 0;
     for (int k = 0; k < 40; ++k) {
@@ -265,11 +280,7 @@ TEST(CollisionEngine, ReferenceSchemeGivesSameResult) {
       ncoll += ea.last().collisions;
     }
     EXPECT_GT(ncoll, 200);
-    for (std::size_t i = 0; i < a.x.size(); ++i) {
-      EXPECT_NEAR(a.x[i], b.x[i], 1e-12);
-      EXPECT_NEAR(a.v[i], b.v[i], 1e-9);
-      EXPECT_NEAR(a.w[i], b.w[i], 1e-5);
-    }
+    expect_same_state(a, b);
   }
 }
 
@@ -301,9 +312,7 @@ TEST(CollisionEngine, CrowdedCalendarGivesSameResultAsReferenceScheme) {
   const Domain d = box(2, 0.016, 0.016, 0, true);
   System a = lattice_gas(d, r, 2.3 * r, 1.0, 11, 100.0);
   System b = a;
-  EngineConfig ca = config_for(d, Material{0.9, 0.3, 0.33}, Material{0.8, 0.2, 0.1});
-  EngineConfig cb = ca;
-  cb.scheduler = Scheduler::RecomputeAll;
+  const auto [ca, cb] = queue_and_reference(d);
   Engine ea(ca), eb(cb);
   const double dt = 1e-3;  // ~2 diameters of travel per step: several collisions per particle
   long ncoll = 0;
@@ -316,11 +325,7 @@ TEST(CollisionEngine, CrowdedCalendarGivesSameResultAsReferenceScheme) {
   // events per bucket: the calendar has max(16, N/2) buckets over dt
   const double buckets = std::max<double>(16, a.n() / 2);
   EXPECT_GT(ncoll / 3.0, 4.0 * buckets);
-  for (std::size_t i = 0; i < a.x.size(); ++i) {
-    EXPECT_NEAR(a.x[i], b.x[i], 1e-12);
-    EXPECT_NEAR(a.v[i], b.v[i], 1e-9);
-    EXPECT_NEAR(a.w[i], b.w[i], 1e-5);
-  }
+  expect_same_state(a, b);
 }
 
 TEST(CollisionEngine, DiagnosticsMatchIndependentSums) {
