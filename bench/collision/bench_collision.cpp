@@ -190,6 +190,11 @@ BENCHMARK(BM_EventQueue)  // the size sweep (spatial storage order, sort on: the
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond)
     ->Iterations(300);
+BENCHMARK(BM_EventQueue)  // the size sweep beyond the caches (engine data ~90 MB and ~290 MB)
+    ->ArgsProduct({{316000, 1000000}, {30}, {30}, {1}, {0}, {1}})
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(100);
 BENCHMARK(BM_EventQueue)  // storage order: random order with and without the sort, spatial order without it
     ->ArgsProduct({{3110, 100000}, {30}, {30}, {1}, {1}, {0, 1}})
     ->Args({3110, 30, 30, 1, 0, 0})
@@ -220,15 +225,17 @@ int main(int argc, char** argv) {
   benchmark::Shutdown();
   std::printf("\nlecosim collision engine, dense 2D bed (area fraction %.2f, d = %.4g m, dt = %g s), CPU time"
               " of one thread, fastest repetition\n", kPhi, kD, kDt);
-  std::printf("%-12s %9s %7s %5s %6s %8s %4s %13s %12s %11s %11s %9s %13s %13s\n", "scheduler", "particles", "v_rms", "skin", "mu",
-              "order", "sort", "collisions/s", "ns/collision", "rebuild ms", "coll./step", "step ms", "events ns/c.",
+  // coll./part.: collisions per particle and step, which tells whether beds of different sizes are
+  // in the same state (docs/collision.md, section 7)
+  std::printf("%-12s %9s %7s %5s %6s %8s %4s %13s %12s %11s %11s %11s %9s %13s %13s\n", "scheduler", "particles", "v_rms", "skin", "mu",
+              "order", "sort", "collisions/s", "ns/collision", "rebuild ms", "coll./step", "coll./part.", "step ms", "events ns/c.",
               "write-back ms");
   for (const auto& [key, f] : results()) {
     const auto [sched, n, vrms, skin, friction, shuffled, sorted] = key;
-    std::printf("%-12s %9d %7.2f %5.2f %6s %8s %4s %13.3g %12.0f %11.4f %11.0f %9.3f %13.0f %13.4f\n", sched ? "reference" : "event-queue", n,
+    std::printf("%-12s %9d %7.2f %5.2f %6s %8s %4s %13.3g %12.0f %11.4f %11.0f %11.3f %9.3f %13.0f %13.4f\n", sched ? "reference" : "event-queue", n,
                 vrms / 100.0, skin / 100.0, friction == 1 ? "0.3" : (friction == 2 ? "1e-300" : "0"),
                 shuffled ? "shuffled" : "spatial", sorted ? "on" : "off", f.coll_per_s, f.ns_per_coll, f.rebuild_ms,
-                f.coll_per_step, f.step_ms, f.event_ns_per_coll, f.write_back_ms);
+                f.coll_per_step, f.coll_per_step / n, f.step_ms, f.event_ns_per_coll, f.write_back_ms);
   }
   const auto q = results().find({0, 3110, 30, 30, 1, 0, 1}), r = results().find({1, 3110, 30, 30, 1, 0, 1});
   if (q != results().end() && r != results().end()) {

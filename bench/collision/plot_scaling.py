@@ -7,7 +7,10 @@
 
 Each run is one set of points (the machine's speed varies between runs); the reference curve is
 c log N through the fastest 1e3 point, the issue's bound for the growth (docs/collision.md, section 7).
-Only the size sweep is plotted: default skin, v_rms 0.3 m/s, mu 0.3, spatial order, sort on.
+Only the size sweep is plotted: default skin, v_rms 0.3 m/s, mu 0.3, spatial order, sort on. The
+lower panel shows the collisions per particle and step (counter coll_per_step / N), which tells
+whether the beds of different sizes are in the same state: a cost per collision compares like with
+like only where they are.
 """
 import argparse
 import json
@@ -24,7 +27,8 @@ SWEEP = re.compile(r"^BM_EventQueue/(\d+)/30/30/1/0/1/")
 
 
 def read_run(path):
-    """{particles: (ns per collision, event-phase ns per collision)} of one benchmark run."""
+    """{particles: (ns per collision, event-phase ns per collision, collisions per particle and
+    step or None)} of one benchmark run."""
     try:
         with open(path) as f:
             data = json.load(f)
@@ -40,8 +44,9 @@ def read_run(path):
         if total is None:
             sys.exit(f"plot_scaling: '{path}' has no ns_per_coll counter in {b['name']}")
         best = points.get(n)
+        per_particle = b["coll_per_step"] / n if "coll_per_step" in b else None
         if best is None or total < best[0]:
-            points[n] = (total, events if events is not None else total)
+            points[n] = (total, events if events is not None else total, per_particle)
     if not points:
         sys.exit(f"plot_scaling: no size-sweep rows (BM_EventQueue/N/30/30/1/0/1) in '{path}'")
     return points
@@ -54,7 +59,7 @@ def main():
     args = ap.parse_args()
     runs = [read_run(p) for p in args.runs]
 
-    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    fig, (ax, ax_state) = plt.subplots(2, 1, sharex=True, figsize=(6.4, 6.0), height_ratios=(2.2, 1))
     for k, run in enumerate(runs):
         ns = sorted(run)
         ax.plot(ns, [run[n][1] for n in ns], "o-", color="C0", alpha=0.35 + 0.65 / len(runs),
@@ -67,8 +72,16 @@ def main():
     grid = [smallest * (largest / smallest) ** (i / 40) for i in range(41)]
     ax.plot(grid, [base * math.log(n) / math.log(smallest) for n in grid], "k:",
             label=f"log N growth from N = {smallest}")
-    ax.set_xscale("log")
-    ax.set_xlabel("particles N (dense 2D bed, area fraction 0.72)")
+    # the state of the bed is the same in every run (deterministic), so one curve
+    state = {n: p[2] for run in runs for n, p in run.items() if p[2] is not None}
+    if state:
+        ns = sorted(state)
+        ax_state.plot(ns, [state[n] for n in ns], "o-", color="C2")
+    ax_state.set_ylabel("collisions per\nparticle and step")
+    ax_state.set_ylim(bottom=0)
+    ax_state.grid(True, which="both", alpha=0.3)
+    ax_state.set_xscale("log")
+    ax_state.set_xlabel("particles N (dense 2D bed, area fraction 0.72)")
     ax.set_ylabel("CPU ns per collision")
     ax.set_ylim(bottom=0)
     ax.grid(True, which="both", alpha=0.3)
@@ -76,10 +89,15 @@ def main():
     ax.set_title(f"lecosim collision engine, {len(runs)} run(s)")
     fig.tight_layout()
     fig.savefig(args.output, dpi=120)
+    # the issue's range (1e3 to 1e5), and the whole sweep when it reaches further
+    ends = sorted({n for n in (100000, largest) if n > smallest})
     for k, run in enumerate(runs):
-        ratio = run[largest][1] / run[smallest][1] if smallest in run and largest in run else float("nan")
-        print(f"run {k + 1}: event phase {largest}/{smallest} = {ratio:.2f} (log N: "
-              f"{math.log(largest) / math.log(smallest):.2f})")
+        for n in ends:
+            ratio = run[n][1] / run[smallest][1] if smallest in run and n in run else float("nan")
+            print(f"run {k + 1}: event phase {n}/{smallest} = {ratio:.2f} (log N: "
+                  f"{math.log(n) / math.log(smallest):.2f})")
+    if state:
+        print("collisions per particle and step: " + ", ".join(f"{n}: {state[n]:.3f}" for n in sorted(state)))
     print(f"wrote {args.output}")
 
 

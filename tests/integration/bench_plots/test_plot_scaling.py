@@ -14,16 +14,25 @@ out = sys.argv[1] if len(sys.argv) > 1 else "."
 os.makedirs(out, exist_ok=True)
 
 
-def row(n, total, events, name_tail="30/30/1/0/1/iterations:300/manual_time"):
-    return {"name": f"BM_EventQueue/{n}/{name_tail}", "run_type": "iteration",
-            "ns_per_coll": total, "event_ns_per_coll": events}
+def row(n, total, events, name_tail="30/30/1/0/1/iterations:300/manual_time", coll_per_step=None):
+    r = {"name": f"BM_EventQueue/{n}/{name_tail}", "run_type": "iteration",
+         "ns_per_coll": total, "event_ns_per_coll": events}
+    if coll_per_step is not None:
+        r["coll_per_step"] = coll_per_step
+    return r
 
 
 # two repetitions at 1e3 (the faster one counts), one at 1e4 and 1e5, and rows of other
 # benchmarks (another skin, the reference scheme) that must be ignored
-events = {1000: 300.0, 10000: 410.0, 100000: 620.0}
-rows = [row(1000, 330.0, 300.0), row(1000, 390.0, 350.0), row(10000, 450.0, 410.0),
-        row(100000, 700.0, 620.0), row(100000, 50.0, 40.0, "30/10/1/0/1/iterations:300/manual_time"),
+# The sweep reaches 1e6: the script reports the range (1e5 / 1e3) and the whole sweep, and
+# the collisions per particle and step (the bed's state) as coll_per_step / N.
+events = {1000: 300.0, 10000: 410.0, 100000: 620.0, 1000000: 900.0}
+per_step = {1000: 420.0, 10000: 4900.0, 100000: 36000.0, 1000000: 250000.0}
+rows = [row(1000, 330.0, 300.0, coll_per_step=per_step[1000]), row(1000, 390.0, 350.0, coll_per_step=per_step[1000]),
+        row(10000, 450.0, 410.0, coll_per_step=per_step[10000]),
+        row(100000, 700.0, 620.0, coll_per_step=per_step[100000]),
+        row(1000000, 990.0, 900.0, "30/30/1/0/1/iterations:100/manual_time", coll_per_step=per_step[1000000]),
+        row(100000, 50.0, 40.0, "30/10/1/0/1/iterations:300/manual_time"),
         {"name": "BM_Reference/3110/30/30/1/0/1/iterations:10/manual_time", "run_type": "iteration",
          "ns_per_coll": 1e5, "event_ns_per_coll": 1e5}]
 good = os.path.join(out, "sweep.json")
@@ -36,6 +45,10 @@ r = subprocess.run([sys.executable, SCRIPT, good, "-o", png], capture_output=Tru
 assert r.returncode == 0, r.stderr
 expected = f"event phase 100000/1000 = {events[100000] / events[1000]:.2f} (log N: {math.log(1e5) / math.log(1e3):.2f})"
 assert expected in r.stdout, (expected, r.stdout)
+whole = f"event phase 1000000/1000 = {events[1000000] / events[1000]:.2f} (log N: {math.log(1e6) / math.log(1e3):.2f})"
+assert whole in r.stdout, (whole, r.stdout)
+state = "collisions per particle and step: " + ", ".join(f"{n}: {per_step[n] / n:.3f}" for n in sorted(per_step))
+assert state in r.stdout, (state, r.stdout)
 assert os.path.getsize(png) > 1000, "figure not written"
 
 bad = os.path.join(out, "no_sweep.json")
