@@ -22,6 +22,7 @@
 #include <map>
 #include <tuple>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "lecosim/collision/engine.hpp"
@@ -219,7 +220,51 @@ BENCHMARK(BM_EventQueue)  // frictionless (mu = wall_mu = 0): no angular bookkee
     ->Iterations(300);
 BENCHMARK(BM_Reference)->Args({3110, 30, 30, 1, 0, 1})->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(10);
 
+namespace {
+/// `bench_collision --state N STEPS`: the sweep's bed of N particles run for STEPS steps with the
+/// benchmark's thermostat, one line per 300 steps: collisions per particle and step, list renewals
+/// per collision, event-phase CPU ns per collision, rebuild ms. It shows how the bed's state drifts
+/// and what the cost per collision does with it (docs/collision.md, section 7, "Beyond 1e5").
+int state_probe(const char* n_arg, const char* steps_arg) {
+  const int n = std::atoi(n_arg), steps = std::atoi(steps_arg);
+  if (n < 2 || steps < 300) {
+    std::fprintf(stderr, "bench_collision --state N STEPS: N = '%s' must be >= 2 and STEPS = '%s' >= 300\n", n_arg,
+                 steps_arg);
+    return 2;
+  }
+  Bed bed = make_bed(n, 0.3);
+  Engine eng(bed_config(bed, Scheduler::EventQueue, 0.3));
+  long collisions = 0, renewals = 0;
+  double events = 0.0, rebuild = 0.0;
+  for (int k = 1; k <= steps; ++k) {
+    const StepStats& s = eng.step(kDt, bed.arrays());
+    collisions += s.collisions;
+    renewals += s.list_updates;
+    events += s.step_cpu_seconds - s.rebuild_cpu_seconds - s.write_back_cpu_seconds;
+    rebuild += s.rebuild_cpu_seconds;
+    bed.thermostat();
+    if (k % 300 == 0) {
+      const double c = static_cast<double>(std::max(collisions, 1L));
+      std::printf("particles %d steps %5d-%5d: collisions per particle and step %.3f, renewals per collision %.3f, "
+                  "event phase %.0f ns per collision, rebuild %.3f ms\n",
+                  n, k - 299, k, collisions / (300.0 * n), renewals / c, 1e9 * events / c, 1e3 * rebuild / 300);
+      std::fflush(stdout);
+      collisions = renewals = 0;
+      events = rebuild = 0.0;
+    }
+  }
+  return 0;
+}
+}  // namespace
+
 int main(int argc, char** argv) {
+  if (argc >= 2 && std::string(argv[1]) == "--state") {
+    if (argc != 4) {
+      std::fprintf(stderr, "usage: bench_collision --state N STEPS\n");
+      return 2;
+    }
+    return state_probe(argv[2], argv[3]);
+  }
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
