@@ -34,6 +34,7 @@ namespace {
 constexpr double kD = 1.545e-3, kPhi = 0.72, kDt = 1e-4;
 
 struct Bed {
+  int dim = 2;
   Domain domain;
   std::vector<double> x, v, w, r, m;
   double target_ke = 0.0;
@@ -57,6 +58,7 @@ struct Bed {
     w.swap(w2);
   }
   void thermostat() {
+    if (dim == 3) return thermostat3();
     // Particles left at rest (resting-contact rule, per-particle cap) would stay at rest under a
     // rescaling: the gas would set them moving again, so they get a fresh Maxwellian velocity.
     std::normal_distribution<double> g(0.0, std::sqrt(target_ke / (0.5 * m[0] * r.size())) / std::sqrt(2.0));
@@ -68,6 +70,18 @@ struct Bed {
     }
     double ke = 0;
     for (std::size_t i = 0; i < r.size(); ++i) ke += 0.5 * m[i] * (v[3 * i] * v[3 * i] + v[3 * i + 1] * v[3 * i + 1]);
+    const double f = std::sqrt(target_ke / ke);
+    for (double& vi : v) vi *= f;
+  }
+  void thermostat3() {  // the same in three components
+    std::normal_distribution<double> g(0.0, std::sqrt(target_ke / (0.5 * m[0] * r.size())) / std::sqrt(3.0));
+    for (std::size_t i = 0; i < r.size(); ++i) {
+      if (v[3 * i] == 0.0 && v[3 * i + 1] == 0.0 && v[3 * i + 2] == 0.0) {
+        for (int k = 0; k < 3; ++k) v[3 * i + k] = g(rng);
+      }
+    }
+    double ke = 0;
+    for (std::size_t i = 0; i < v.size(); ++i) ke += 0.5 * m[i / 3] * v[i] * v[i];
     const double f = std::sqrt(target_ke / ke);
     for (double& vi : v) vi *= f;
   }
@@ -99,6 +113,34 @@ Bed make_bed(int n, double vrms, unsigned seed = 1) {
   return b;
 }
 
+/// The 3D bed: n spheres in a cube with walls, volume fraction kPhi3, from a jittered simple cubic
+/// lattice (spacing ~1.05 d), for the engine's 3D figures.
+constexpr double kPhi3 = 0.45;
+Bed make_bed3(int n, double vrms, unsigned seed = 1) {
+  Bed b;
+  b.dim = 3;
+  const int nx = static_cast<int>(std::ceil(std::cbrt(static_cast<double>(n))));
+  const double a = std::cbrt(n * M_PI * kD * kD * kD / 6.0 / kPhi3) / nx;  // >= d at kPhi3 <= pi/6
+  b.domain.dimension = 3;
+  b.domain.lo = Eigen::Vector3d::Zero();
+  b.domain.hi = Eigen::Vector3d(nx * a, nx * a, nx * a);
+  for (int f = 0; f < 6; ++f) b.domain.face_wall[f] = true;
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> g(0.0, 1.0);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const double jitter = 0.49 * (a - kD);  // per axis: lattice neighbours differ along one axis
+  for (int k = 0; k < n; ++k) {
+    const int i = k % nx, j = (k / nx) % nx, l = k / (nx * nx);
+    b.x.insert(b.x.end(), {(i + 0.5) * a + jitter * u(rng), (j + 0.5) * a + jitter * u(rng), (l + 0.5) * a + jitter * u(rng)});
+    b.v.insert(b.v.end(), {vrms * g(rng) / std::sqrt(3.0), vrms * g(rng) / std::sqrt(3.0), vrms * g(rng) / std::sqrt(3.0)});
+    b.w.insert(b.w.end(), {0.0, 0.0, 0.0});
+    b.r.push_back(kD / 2);
+    b.m.push_back(sphere_mass(1150.0, kD / 2));
+  }
+  b.target_ke = 0.5 * n * b.m[0] * vrms * vrms;
+  return b;
+}
+
 // friction: 1 = mu 0.3 (the paper), 0 = mu 0 (no angular bookkeeping), 2 = mu 1e-300: the same
 // frictionless dynamics through the full operator with spins, to measure what skipping them saves
 EngineConfig bed_config(const Bed& b, Scheduler s, double skin, int friction = 1) {
@@ -117,17 +159,18 @@ struct Figures {
   double coll_per_s = 0, ns_per_coll = 0, rebuild_ms = 0, coll_per_step = 0, step_ms = 0;
   double event_ns_per_coll = 0, write_back_ms = 0;  // the event phase alone; the copy out per step
 };
-// (scheduler, particles, v_rms in cm/s, skin in % of d, friction, shuffled, sort) -> fastest repetition
+// (scheduler: 0 event queue, 1 reference, 2 event queue in 3D; particles, v_rms in cm/s, skin in %
+// of d, friction, shuffled, sort) -> fastest repetition
 using Key = std::tuple<int, int, int, int, int, int, int>;
 std::map<Key, Figures>& results() {
   static std::map<Key, Figures> r;
   return r;
 }
 
-void run_bed(benchmark::State& state, Scheduler sched) {
+void run_bed(benchmark::State& state, Scheduler sched, int dim = 2) {
   const int n = static_cast<int>(state.range(0));
   const double vrms = state.range(1) / 100.0;
-  Bed bed = make_bed(n, vrms);
+  Bed bed = dim == 3 ? make_bed3(n, vrms) : make_bed(n, vrms);
   const double skin = state.range(2) / 100.0;
   const int friction = static_cast<int>(state.range(3));  // see bed_config
   const int shuffled = state.range(4) > 0 ? static_cast<int>(state.range(4)) : 0;
@@ -175,7 +218,7 @@ void run_bed(benchmark::State& state, Scheduler sched) {
   state.counters["exits_per_coll"] = static_cast<double>(exits) / std::max(collisions, 1L);
   state.counters["stale_per_coll"] = static_cast<double>(stale) / std::max(collisions, 1L);
   // Keep the fastest repetition: on a shared machine the minimum is the least disturbed estimate.
-  const Key key{sched == Scheduler::EventQueue ? 0 : 1, n, static_cast<int>(state.range(1)),
+  const Key key{sched == Scheduler::EventQueue ? (dim == 3 ? 2 : 0) : 1, n, static_cast<int>(state.range(1)),
                 static_cast<int>(state.range(2)), friction, shuffled, sorted};
   auto it = results().find(key);
   if (it == results().end() || f.step_ms < it->second.step_ms) results()[key] = f;
@@ -183,6 +226,7 @@ void run_bed(benchmark::State& state, Scheduler sched) {
 
 void BM_EventQueue(benchmark::State& state) { run_bed(state, Scheduler::EventQueue); }
 void BM_Reference(benchmark::State& state) { run_bed(state, Scheduler::RecomputeAll); }
+void BM_EventQueue3D(benchmark::State& state) { run_bed(state, Scheduler::EventQueue, 3); }
 
 }  // namespace
 
@@ -215,6 +259,11 @@ BENCHMARK(BM_EventQueue)  // skin sweep at 3110 (the default skin is 0.3)
     ->Iterations(300);
 BENCHMARK(BM_EventQueue)  // frictionless (mu = wall_mu = 0): no angular bookkeeping
     ->ArgsProduct({{3110, 100000}, {30}, {30}, {0, 2}, {0}, {1}})
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(300);
+BENCHMARK(BM_EventQueue3D)  // the 3D bed (volume fraction 0.45), default settings
+    ->ArgsProduct({{1000, 10000, 100000}, {30}, {30}, {1}, {0}, {1}})
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond)
     ->Iterations(300);
@@ -268,8 +317,8 @@ int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
-  std::printf("\nlecosim collision engine, dense 2D bed (area fraction %.2f, d = %.4g m, dt = %g s), CPU time"
-              " of one thread, fastest repetition\n", kPhi, kD, kDt);
+  std::printf("\nlecosim collision engine, dense 2D bed (area fraction %.2f, d = %.4g m, dt = %g s; the 3D rows: "
+              "volume fraction %.2f), CPU time of one thread, fastest repetition\n", kPhi, kD, kDt, kPhi3);
   // coll./part.: collisions per particle and step, which tells whether beds of different sizes are
   // in the same state (docs/collision.md, section 7)
   std::printf("%-12s %9s %7s %5s %6s %8s %4s %13s %12s %11s %11s %11s %9s %13s %13s\n", "scheduler", "particles", "v_rms", "skin", "mu",
@@ -277,7 +326,7 @@ int main(int argc, char** argv) {
               "write-back ms");
   for (const auto& [key, f] : results()) {
     const auto [sched, n, vrms, skin, friction, shuffled, sorted] = key;
-    std::printf("%-12s %9d %7.2f %5.2f %6s %8s %4s %13.3g %12.0f %11.4f %11.0f %11.3f %9.3f %13.0f %13.4f\n", sched ? "reference" : "event-queue", n,
+    std::printf("%-12s %9d %7.2f %5.2f %6s %8s %4s %13.3g %12.0f %11.4f %11.0f %11.3f %9.3f %13.0f %13.4f\n", sched == 1 ? "reference" : (sched == 2 ? "event-q. 3D" : "event-queue"), n,
                 vrms / 100.0, skin / 100.0, friction == 1 ? "0.3" : (friction == 2 ? "1e-300" : "0"),
                 shuffled ? "shuffled" : "spatial", sorted ? "on" : "off", f.coll_per_s, f.ns_per_coll, f.rebuild_ms,
                 f.coll_per_step, f.coll_per_step / n, f.step_ms, f.event_ns_per_coll, f.write_back_ms);
