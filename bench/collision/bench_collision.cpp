@@ -58,81 +58,49 @@ struct Bed {
     w.swap(w2);
   }
   void thermostat() {
-    if (dim == 3) return thermostat3();
     // Particles left at rest (resting-contact rule, per-particle cap) would stay at rest under a
     // rescaling: the gas would set them moving again, so they get a fresh Maxwellian velocity.
-    std::normal_distribution<double> g(0.0, std::sqrt(target_ke / (0.5 * m[0] * r.size())) / std::sqrt(2.0));
+    std::normal_distribution<double> g(0.0, std::sqrt(target_ke / (0.5 * m[0] * r.size())) / std::sqrt(double(dim)));
     for (std::size_t i = 0; i < r.size(); ++i) {
-      if (v[3 * i] == 0.0 && v[3 * i + 1] == 0.0) {
-        v[3 * i] = g(rng);
-        v[3 * i + 1] = g(rng);
+      bool at_rest = true;
+      for (int k = 0; k < dim; ++k) at_rest = at_rest && v[3 * i + k] == 0.0;
+      if (at_rest) {
+        for (int k = 0; k < dim; ++k) v[3 * i + k] = g(rng);
       }
     }
     double ke = 0;
-    for (std::size_t i = 0; i < r.size(); ++i) ke += 0.5 * m[i] * (v[3 * i] * v[3 * i] + v[3 * i + 1] * v[3 * i + 1]);
-    const double f = std::sqrt(target_ke / ke);
-    for (double& vi : v) vi *= f;
-  }
-  void thermostat3() {  // the same in three components
-    std::normal_distribution<double> g(0.0, std::sqrt(target_ke / (0.5 * m[0] * r.size())) / std::sqrt(3.0));
     for (std::size_t i = 0; i < r.size(); ++i) {
-      if (v[3 * i] == 0.0 && v[3 * i + 1] == 0.0 && v[3 * i + 2] == 0.0) {
-        for (int k = 0; k < 3; ++k) v[3 * i + k] = g(rng);
-      }
+      double v2 = 0;
+      for (int k = 0; k < dim; ++k) v2 += v[3 * i + k] * v[3 * i + k];
+      ke += 0.5 * m[i] * v2;
     }
-    double ke = 0;
-    for (std::size_t i = 0; i < v.size(); ++i) ke += 0.5 * m[i / 3] * v[i] * v[i];
     const double f = std::sqrt(target_ke / ke);
     for (double& vi : v) vi *= f;
   }
 };
 
-Bed make_bed(int n, double vrms, unsigned seed = 1) {
-  // square box holding n particles at area fraction kPhi on a square lattice with jitter
-  const double area = n * M_PI * kD * kD / 4.0 / kPhi;
-  const int nx = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n))));
-  const double a = std::sqrt(area) / nx;  // lattice spacing (>= d at kPhi <= pi/4)
-  Bed b;
-  b.domain.dimension = 2;
-  b.domain.lo = Eigen::Vector3d::Zero();
-  b.domain.hi = Eigen::Vector3d(nx * a, nx * a, 1.0);
-  for (int f = 0; f < 4; ++f) b.domain.face_wall[f] = true;
-  std::mt19937_64 rng(seed);
-  std::normal_distribution<double> g(0.0, 1.0);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  const double jitter = 0.49 * (a - kD);
-  for (int k = 0; k < n; ++k) {
-    const int i = k % nx, j = k / nx;
-    b.x.insert(b.x.end(), {(i + 0.5) * a + jitter * u(rng), (j + 0.5) * a + jitter * u(rng), 0.0});
-    b.v.insert(b.v.end(), {vrms * g(rng) / std::sqrt(2.0), vrms * g(rng) / std::sqrt(2.0), 0.0});
-    b.w.insert(b.w.end(), {0.0, 0.0, 0.0});
-    b.r.push_back(kD / 2);
-    b.m.push_back(sphere_mass(1150.0, kD / 2));
-  }
-  b.target_ke = 0.5 * n * b.m[0] * vrms * vrms;
-  return b;
-}
-
-/// The 3D bed: n spheres in a cube with walls, volume fraction kPhi3, from a jittered simple cubic
-/// lattice (spacing ~1.05 d), for the engine's 3D figures.
+/// n spheres in a square (2D, area fraction kPhi) or a cube (3D, volume fraction kPhi3) with walls
+/// all round, on a jittered square or simple cubic lattice (spacing >= d at these fractions).
 constexpr double kPhi3 = 0.45;
-Bed make_bed3(int n, double vrms, unsigned seed = 1) {
+Bed make_bed(int n, double vrms, int dim = 2, unsigned seed = 1) {
   Bed b;
-  b.dim = 3;
-  const int nx = static_cast<int>(std::ceil(std::cbrt(static_cast<double>(n))));
-  const double a = std::cbrt(n * M_PI * kD * kD * kD / 6.0 / kPhi3) / nx;  // >= d at kPhi3 <= pi/6
-  b.domain.dimension = 3;
+  b.dim = dim;
+  const double volume = dim == 2 ? n * M_PI * kD * kD / 4.0 / kPhi : n * M_PI * kD * kD * kD / 6.0 / kPhi3;
+  const int nx = static_cast<int>(std::ceil(dim == 2 ? std::sqrt(static_cast<double>(n)) : std::cbrt(static_cast<double>(n))));
+  const double side = dim == 2 ? std::sqrt(volume) : std::cbrt(volume);
+  const double a = side / nx;  // lattice spacing
+  b.domain.dimension = dim;
   b.domain.lo = Eigen::Vector3d::Zero();
-  b.domain.hi = Eigen::Vector3d(nx * a, nx * a, nx * a);
-  for (int f = 0; f < 6; ++f) b.domain.face_wall[f] = true;
+  b.domain.hi = Eigen::Vector3d(nx * a, nx * a, dim == 2 ? 1.0 : nx * a);
+  for (int f = 0; f < 2 * dim; ++f) b.domain.face_wall[f] = true;
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> g(0.0, 1.0);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   const double jitter = 0.49 * (a - kD);  // per axis: lattice neighbours differ along one axis
   for (int k = 0; k < n; ++k) {
-    const int i = k % nx, j = (k / nx) % nx, l = k / (nx * nx);
-    b.x.insert(b.x.end(), {(i + 0.5) * a + jitter * u(rng), (j + 0.5) * a + jitter * u(rng), (l + 0.5) * a + jitter * u(rng)});
-    b.v.insert(b.v.end(), {vrms * g(rng) / std::sqrt(3.0), vrms * g(rng) / std::sqrt(3.0), vrms * g(rng) / std::sqrt(3.0)});
+    const int site[3] = {k % nx, (k / nx) % nx, k / (nx * nx)};
+    for (int c = 0; c < 3; ++c) b.x.push_back(c < dim ? (site[c] + 0.5) * a + jitter * u(rng) : 0.0);
+    for (int c = 0; c < 3; ++c) b.v.push_back(c < dim ? vrms * g(rng) / std::sqrt(double(dim)) : 0.0);
     b.w.insert(b.w.end(), {0.0, 0.0, 0.0});
     b.r.push_back(kD / 2);
     b.m.push_back(sphere_mass(1150.0, kD / 2));
@@ -170,7 +138,7 @@ std::map<Key, Figures>& results() {
 void run_bed(benchmark::State& state, Scheduler sched, int dim = 2) {
   const int n = static_cast<int>(state.range(0));
   const double vrms = state.range(1) / 100.0;
-  Bed bed = dim == 3 ? make_bed3(n, vrms) : make_bed(n, vrms);
+  Bed bed = make_bed(n, vrms, dim);
   const double skin = state.range(2) / 100.0;
   const int friction = static_cast<int>(state.range(3));  // see bed_config
   const int shuffled = state.range(4) > 0 ? static_cast<int>(state.range(4)) : 0;
