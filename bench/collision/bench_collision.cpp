@@ -1,7 +1,8 @@
 // Figures of the collision engine (docs/collision.md): collisions per second on a dense 2D bed,
-// cost per collision from 1e3 to 1e5 particles, the per-step prediction rebuild, and the speed-up
-// over the paper's recompute-everything scheme at 3110 particles, and what the engine's spatial
-// sort does when the caller stores the particles in random order.
+// cost per collision from 1e3 to 1e5 particles (and on to 1e6), the per-step prediction rebuild,
+// the speed-up over the paper's recompute-everything scheme at 3110 particles, what the engine's
+// spatial sort does when the caller stores the particles in random order, and the 3D engine on a
+// cube at volume fraction 0.45 (1e3 to 1e5). `--state N STEPS` follows one bed for longer.
 //
 // Bed: spheres of d = 1.545 mm (paper), area fraction 0.72 (3110 particles in 0.0898 x 0.09 m),
 // walls all round, e = 0.9, mu = 0.3, xi = 0.33, dt = 1e-4 s. The "caller's kick" of every step is
