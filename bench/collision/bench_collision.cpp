@@ -124,6 +124,23 @@ EngineConfig bed_config(const Bed& b, Scheduler s, double skin, int friction = 1
   return c;
 }
 
+/// Sums of the engine's per-step figures over a run of steps (CPU time of the thread).
+struct Tally {
+  long steps = 0, collisions = 0, renewals = 0, stale = 0;
+  double step = 0, rebuild = 0, write_back = 0;  // seconds
+  void add(const StepStats& s) {
+    ++steps;
+    collisions += s.collisions;
+    renewals += s.list_updates;
+    stale += s.stale_events;
+    step += s.step_cpu_seconds;
+    rebuild += s.rebuild_cpu_seconds;
+    write_back += s.write_back_cpu_seconds;
+  }
+  double per_collision(double x) const { return x / static_cast<double>(std::max(collisions, 1L)); }
+  double event_ns_per_collision() const { return 1e9 * per_collision(step - rebuild - write_back); }
+};
+
 struct Figures {
   double coll_per_s = 0, ns_per_coll = 0, rebuild_ms = 0, coll_per_step = 0, step_ms = 0;
   double event_ns_per_coll = 0, write_back_ms = 0;  // the event phase alone; the copy out per step
@@ -155,37 +172,29 @@ void run_bed(benchmark::State& state, Scheduler sched, int dim = 2) {
   EngineConfig cfg = bed_config(bed, sched, skin, friction);
   if (!sorted) cfg.sort_interval = 0.0;
   Engine eng(cfg);
-  long collisions = 0, exits = 0, stale = 0;
-  double t_step = 0, t_rebuild = 0, t_write_back = 0;
-  long steps = 0;
+  Tally t;
   for (auto _ : state) {
     const StepStats& s = eng.step(kDt, bed.arrays());
     state.SetIterationTime(s.step_cpu_seconds);
-    collisions += s.collisions;
-    exits += s.list_updates;
-    stale += s.stale_events;
-    t_step += s.step_cpu_seconds;
-    t_rebuild += s.rebuild_cpu_seconds;
-    t_write_back += s.write_back_cpu_seconds;
-    ++steps;
+    t.add(s);
     bed.thermostat();
   }
   Figures f;
-  f.coll_per_s = collisions / t_step;
-  f.ns_per_coll = 1e9 * (t_step - t_rebuild) / std::max(collisions, 1L);
-  f.rebuild_ms = 1e3 * t_rebuild / steps;
-  f.event_ns_per_coll = 1e9 * (t_step - t_rebuild - t_write_back) / std::max(collisions, 1L);
-  f.write_back_ms = 1e3 * t_write_back / steps;
-  f.step_ms = 1e3 * t_step / steps;
-  f.coll_per_step = static_cast<double>(collisions) / steps;
+  f.coll_per_s = t.collisions / t.step;
+  f.ns_per_coll = 1e9 * t.per_collision(t.step - t.rebuild);
+  f.rebuild_ms = 1e3 * t.rebuild / t.steps;
+  f.event_ns_per_coll = t.event_ns_per_collision();
+  f.write_back_ms = 1e3 * t.write_back / t.steps;
+  f.step_ms = 1e3 * t.step / t.steps;
+  f.coll_per_step = static_cast<double>(t.collisions) / t.steps;
   state.counters["coll_per_s"] = f.coll_per_s;
   state.counters["ns_per_coll"] = f.ns_per_coll;
   state.counters["rebuild_ms"] = f.rebuild_ms;
   state.counters["event_ns_per_coll"] = f.event_ns_per_coll;
   state.counters["write_back_ms"] = f.write_back_ms;
   state.counters["coll_per_step"] = f.coll_per_step;
-  state.counters["exits_per_coll"] = static_cast<double>(exits) / std::max(collisions, 1L);
-  state.counters["stale_per_coll"] = static_cast<double>(stale) / std::max(collisions, 1L);
+  state.counters["exits_per_coll"] = t.per_collision(t.renewals);
+  state.counters["stale_per_coll"] = t.per_collision(t.stale);
   // Keep the fastest repetition: on a shared machine the minimum is the least disturbed estimate.
   const Key key{sched == Scheduler::EventQueue ? (dim == 3 ? 2 : 0) : 1, n, static_cast<int>(state.range(1)),
                 static_cast<int>(state.range(2)), friction, shuffled, sorted};
@@ -252,23 +261,17 @@ int state_probe(const char* n_arg, const char* steps_arg) {
   }
   Bed bed = make_bed(n, 0.3);
   Engine eng(bed_config(bed, Scheduler::EventQueue, 0.3));
-  long collisions = 0, renewals = 0;
-  double events = 0.0, rebuild = 0.0;
+  Tally t;
   for (int k = 1; k <= steps; ++k) {
-    const StepStats& s = eng.step(kDt, bed.arrays());
-    collisions += s.collisions;
-    renewals += s.list_updates;
-    events += s.step_cpu_seconds - s.rebuild_cpu_seconds - s.write_back_cpu_seconds;
-    rebuild += s.rebuild_cpu_seconds;
+    t.add(eng.step(kDt, bed.arrays()));
     bed.thermostat();
     if (k % 300 == 0) {
-      const double c = static_cast<double>(std::max(collisions, 1L));
       std::printf("particles %d steps %5d-%5d: collisions per particle and step %.3f, renewals per collision %.3f, "
                   "event phase %.0f ns per collision, rebuild %.3f ms\n",
-                  n, k - 299, k, collisions / (300.0 * n), renewals / c, 1e9 * events / c, 1e3 * rebuild / 300);
+                  n, k - 299, k, t.collisions / (300.0 * n), t.per_collision(t.renewals), t.event_ns_per_collision(),
+                  1e3 * t.rebuild / 300);
       std::fflush(stdout);
-      collisions = renewals = 0;
-      events = rebuild = 0.0;
+      t = Tally{};
     }
   }
   return 0;
