@@ -145,9 +145,9 @@ struct Figures {
   double coll_per_s = 0, ns_per_coll = 0, rebuild_ms = 0, coll_per_step = 0, step_ms = 0;
   double event_ns_per_coll = 0, write_back_ms = 0;  // the event phase alone; the copy out per step
 };
-// (scheduler: 0 event queue, 1 reference, 2 event queue in 3D; particles, v_rms in cm/s, skin in %
-// of d, friction, shuffled, sort) -> fastest repetition
-using Key = std::tuple<int, int, int, int, int, int, int>;
+// (dimension, scheduler: 0 event queue, 1 reference, particles, v_rms in cm/s, skin in % of d,
+// friction, shuffled, sort) -> fastest repetition
+using Key = std::tuple<int, int, int, int, int, int, int, int>;
 std::map<Key, Figures>& results() {
   static std::map<Key, Figures> r;
   return r;
@@ -196,7 +196,7 @@ void run_bed(benchmark::State& state, Scheduler sched, int dim = 2) {
   state.counters["exits_per_coll"] = t.per_collision(t.renewals);
   state.counters["stale_per_coll"] = t.per_collision(t.stale);
   // Keep the fastest repetition: on a shared machine the minimum is the least disturbed estimate.
-  const Key key{sched == Scheduler::EventQueue ? (dim == 3 ? 2 : 0) : 1, n, static_cast<int>(state.range(1)),
+  const Key key{dim, sched == Scheduler::EventQueue ? 0 : 1, n, static_cast<int>(state.range(1)),
                 static_cast<int>(state.range(2)), friction, shuffled, sorted};
   auto it = results().find(key);
   if (it == results().end() || f.step_ms < it->second.step_ms) results()[key] = f;
@@ -297,19 +297,20 @@ int main(int argc, char** argv) {
               "order", "sort", "collisions/s", "ns/collision", "rebuild ms", "coll./step", "coll./part.", "step ms", "events ns/c.",
               "write-back ms");
   for (const auto& [key, f] : results()) {
-    const auto [sched, n, vrms, skin, friction, shuffled, sorted] = key;
-    std::printf("%-12s %9d %7.2f %5.2f %6s %8s %4s %13.3g %12.0f %11.4f %11.0f %11.3f %9.3f %13.0f %13.4f\n", sched == 1 ? "reference" : (sched == 2 ? "event-q. 3D" : "event-queue"), n,
+    const auto [dim, sched, n, vrms, skin, friction, shuffled, sorted] = key;
+    const char* name = sched ? "reference" : (dim == 3 ? "event-q. 3D" : "event-queue");
+    std::printf("%-12s %9d %7.2f %5.2f %6s %8s %4s %13.3g %12.0f %11.4f %11.0f %11.3f %9.3f %13.0f %13.4f\n", name, n,
                 vrms / 100.0, skin / 100.0, friction == 1 ? "0.3" : (friction == 2 ? "1e-300" : "0"),
                 shuffled ? "shuffled" : "spatial", sorted ? "on" : "off", f.coll_per_s, f.ns_per_coll, f.rebuild_ms,
                 f.coll_per_step, f.coll_per_step / n, f.step_ms, f.event_ns_per_coll, f.write_back_ms);
   }
-  const auto q = results().find({0, 3110, 30, 30, 1, 0, 1}), r = results().find({1, 3110, 30, 30, 1, 0, 1});
+  const auto q = results().find({2, 0, 3110, 30, 30, 1, 0, 1}), r = results().find({2, 1, 3110, 30, 30, 1, 0, 1});
   if (q != results().end() && r != results().end()) {
     std::printf("speed-up of the event queue over the reference scheme at 3110 particles: %.0fx per step, "
                 "%.0fx per collision\n",
                 r->second.step_ms / q->second.step_ms, q->second.coll_per_s > 0 ? q->second.coll_per_s / r->second.coll_per_s : 0.0);
   }
-  const auto small = results().find({0, 1000, 30, 30, 1, 0, 1}), large = results().find({0, 100000, 30, 30, 1, 0, 1});
+  const auto small = results().find({2, 0, 1000, 30, 30, 1, 0, 1}), large = results().find({2, 0, 100000, 30, 30, 1, 0, 1});
   if (small != results().end() && large != results().end()) {
     std::printf("cost per collision 1e5 / 1e3 particles: %.2f (log N: %.2f); the event phase alone: %.2f\n",
                 large->second.ns_per_coll / small->second.ns_per_coll, std::log(1e5) / std::log(1e3),
