@@ -56,6 +56,7 @@ struct Engine::Impl {
   virtual ~Impl() = default;
   virtual const StepStats& step(double dt, const ParticleArrays& p) = 0;
   virtual void invalidate() = 0;
+  virtual std::size_t working_set_bytes() const noexcept = 0;
 
   void warn(const std::string& msg) const {
     if (cfg.warn) cfg.warn(msg);
@@ -208,6 +209,12 @@ class EngineD final : public Engine::Impl {
   void invalidate() override {
     lists_valid_ = false;
     n_ = 0;
+  }
+
+  std::size_t working_set_bytes() const noexcept override {
+    auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
+    return bytes(p_) + bytes(ev_) + bytes(dyn_) + bytes(link_) + bytes(nbr_) + bytes(head_) + bytes(heap_) +
+           bytes(bhead_) + bytes(moved_) + bytes(cand_) + bytes(slot_of_);
   }
 
   const StepStats& step(double dt, const ParticleArrays& p) override {
@@ -1556,6 +1563,7 @@ long Engine::total_cap_hits() const noexcept { return impl_->total_caps; }
 long Engine::total_frozen() const noexcept { return impl_->total_frozen; }
 long Engine::total_resting() const noexcept { return impl_->total_resting; }
 double Engine::time() const noexcept { return impl_->time; }
+std::size_t Engine::working_set_bytes() const noexcept { return impl_->working_set_bytes(); }
 const EngineConfig& Engine::config() const noexcept { return impl_->cfg; }
 void Engine::invalidate() { impl_->invalidate(); }
 

@@ -328,6 +328,24 @@ TEST(CollisionEngine, CrowdedCalendarGivesSameResultAsReferenceScheme) {
   expect_same_state(a, b);
 }
 
+TEST(CollisionEngine, WorkingSetIsReportedAndGrowsInProportionToTheParticles) {
+  // The benchmark reports it per particle against the cache sizes (docs/collision.md, section 7):
+  // it must be linear in N and hold at least the engine's own copy of each particle's state.
+  const double r = 5e-4;
+  std::vector<double> per_particle;
+  for (const double side : {0.02, 0.04}) {
+    const Domain d = box(2, side, side, 0, true);
+    System s = lattice_gas(d, r, 2.3 * r, 0.5, 3, 100.0);
+    Engine eng(config_for(d));
+    EXPECT_EQ(eng.working_set_bytes(), 0u);
+    eng.step(1e-4, s.arrays());
+    per_particle.push_back(static_cast<double>(eng.working_set_bytes()) / s.n());
+    // 2D: x0, v (2 each), spin, radius, mass
+    EXPECT_GE(per_particle.back(), 7 * sizeof(double));
+  }
+  EXPECT_NEAR(per_particle[1], per_particle[0], 0.1 * per_particle[0]);
+}
+
 TEST(CollisionEngine, DiagnosticsMatchIndependentSums) {
   const double r = 5e-4;
   const Domain d = box(2, 0.01, 0.01, 0, true);

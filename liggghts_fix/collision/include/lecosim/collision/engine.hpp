@@ -169,6 +169,11 @@ class Engine {
   long total_resting() const noexcept;
   /// Simulated time accumulated over all steps, s.
   double time() const noexcept;
+  /// Bytes of the arrays that a step reads and writes: particle records, neighbour lists, cell
+  /// grid and calendar (allocated sizes; the spatial sort's scratch and the id maps are not
+  /// counted). Beyond the last-level cache the cost per collision grows with it (docs/collision.md,
+  /// section 7). 0 before the first step.
+  std::size_t working_set_bytes() const noexcept;
   const EngineConfig& config() const noexcept;
   /// Forget neighbour lists and TC history (e.g. after the caller reordered the particles).
   void invalidate();
