@@ -2,7 +2,8 @@
 // cost per collision from 1e3 to 1e5 particles (and on to 1e6), the per-step prediction rebuild,
 // the speed-up over the paper's recompute-everything scheme at 3110 particles, what the engine's
 // spatial sort does when the caller stores the particles in random order, and the 3D engine on a
-// cube at volume fraction 0.45 (1e3 to 1e5). `--state N STEPS` follows one bed for longer.
+// cube at volume fraction 0.45 (1e3 to 1e5). `--state N STEPS` follows one bed for longer;
+// `--latency` measures this machine's random-read latency against the size of the data read.
 //
 // Bed: spheres of d = 1.545 mm (paper), area fraction 0.72 (3110 particles in 0.0898 x 0.09 m),
 // walls all round, e = 0.9, mu = 0.3, xi = 0.33, dt = 1e-4 s. The "caller's kick" of every step is
@@ -20,6 +21,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <map>
 #include <tuple>
 #include <random>
@@ -144,6 +146,7 @@ struct Tally {
 struct Figures {
   double coll_per_s = 0, ns_per_coll = 0, rebuild_ms = 0, coll_per_step = 0, step_ms = 0;
   double event_ns_per_coll = 0, write_back_ms = 0;  // the event phase alone; the copy out per step
+  double working_set_mb = 0;  // Engine::working_set_bytes(), 1e6 bytes
 };
 // (dimension, scheduler: 0 event queue, 1 reference, particles, v_rms in cm/s, skin in % of d,
 // friction, shuffled, sort) -> fastest repetition
@@ -187,12 +190,14 @@ void run_bed(benchmark::State& state, Scheduler sched, int dim = 2) {
   f.write_back_ms = 1e3 * t.write_back / t.steps;
   f.step_ms = 1e3 * t.step / t.steps;
   f.coll_per_step = static_cast<double>(t.collisions) / t.steps;
+  f.working_set_mb = 1e-6 * static_cast<double>(eng.working_set_bytes());
   state.counters["coll_per_s"] = f.coll_per_s;
   state.counters["ns_per_coll"] = f.ns_per_coll;
   state.counters["rebuild_ms"] = f.rebuild_ms;
   state.counters["event_ns_per_coll"] = f.event_ns_per_coll;
   state.counters["write_back_ms"] = f.write_back_ms;
   state.counters["coll_per_step"] = f.coll_per_step;
+  state.counters["working_set_mb"] = f.working_set_mb;
   state.counters["exits_per_coll"] = t.per_collision(t.renewals);
   state.counters["stale_per_coll"] = t.per_collision(t.stale);
   // Keep the fastest repetition: on a shared machine the minimum is the least disturbed estimate.
@@ -209,7 +214,7 @@ void BM_EventQueue3D(benchmark::State& state) { run_bed(state, Scheduler::EventQ
 }  // namespace
 
 BENCHMARK(BM_EventQueue)  // the size sweep (spatial storage order, sort on: the defaults)
-    ->ArgsProduct({{1000, 3110, 10000, 31100, 100000}, {30}, {30}, {1}, {0}, {1}})
+    ->ArgsProduct({{1000, 3110, 10000, 20000, 31100, 50000, 100000}, {30}, {30}, {1}, {0}, {1}})
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond)
     ->Iterations(300);
@@ -278,7 +283,44 @@ int state_probe(const char* n_arg, const char* steps_arg) {
 }
 }  // namespace
 
+namespace {
+/// `bench_collision --latency`: the time of one dependent read at a random place (a pointer chase
+/// through all 64-byte lines of a buffer in one random cycle) against the size of the buffer, 0.5
+/// to 128 MB. Events read the data of random places of the bed, so this curve, read at the
+/// engine's working set (the sweep's "data MB"), says what one of its memory accesses costs on
+/// this machine: where the caches end, the cost per collision rises (docs/collision.md, section 7).
+int latency_probe() {
+  struct alignas(64) Line {
+    std::uint32_t next;
+  };
+  std::printf("random-read latency on this machine (one thread, CPU time, 64-byte lines):\n");
+  for (const double mb : {0.5, 1.0, 2.0, 4.0, 8.0, 12.0, 16.0, 24.0, 32.0, 48.0, 64.0, 128.0}) {
+    const auto n = static_cast<std::uint32_t>(mb * 1e6 / sizeof(Line));
+    std::vector<std::uint32_t> order(n);
+    for (std::uint32_t k = 0; k < n; ++k) order[k] = k;
+    std::mt19937_64 g(5);
+    std::shuffle(order.begin(), order.end(), g);
+    std::vector<Line> lines(n);
+    for (std::uint32_t k = 0; k < n; ++k) lines[order[k]].next = order[(k + 1) % n];  // one cycle
+    std::uint32_t at = order[0];
+    for (std::uint32_t k = 0; k < n; ++k) at = lines[at].next;  // into the caches as far as they go
+    const long reads = std::max<long>(4000000, 2L * n);
+    timespec t0{}, t1{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t0);
+    for (long k = 0; k < reads; ++k) at = lines[at].next;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t1);
+    const double ns = (1e9 * (t1.tv_sec - t0.tv_sec) + (t1.tv_nsec - t0.tv_nsec)) / static_cast<double>(reads);
+    volatile std::uint32_t sink = at;  // the chase is not optimised away
+    (void)sink;
+    std::printf("latency %8.1f MB %8.1f ns\n", mb, ns);
+    std::fflush(stdout);
+  }
+  return 0;
+}
+}  // namespace
+
 int main(int argc, char** argv) {
+  if (argc == 2 && std::string(argv[1]) == "--latency") return latency_probe();
   if (argc >= 2 && std::string(argv[1]) == "--state") {
     if (argc != 4) {
       std::fprintf(stderr, "usage: bench_collision --state N STEPS\n");
@@ -293,16 +335,16 @@ int main(int argc, char** argv) {
               "volume fraction %.2f), CPU time of one thread, fastest repetition\n", kPhi, kD, kDt, kPhi3);
   // coll./part.: collisions per particle and step, which tells whether beds of different sizes are
   // in the same state (docs/collision.md, section 7)
-  std::printf("%-12s %9s %7s %5s %6s %8s %4s %13s %12s %11s %11s %11s %9s %13s %13s\n", "scheduler", "particles", "v_rms", "skin", "mu",
+  std::printf("%-12s %9s %7s %5s %6s %8s %4s %13s %12s %11s %11s %11s %9s %13s %13s %8s\n", "scheduler", "particles", "v_rms", "skin", "mu",
               "order", "sort", "collisions/s", "ns/collision", "rebuild ms", "coll./step", "coll./part.", "step ms", "events ns/c.",
-              "write-back ms");
+              "write-back ms", "data MB");
   for (const auto& [key, f] : results()) {
     const auto [dim, sched, n, vrms, skin, friction, shuffled, sorted] = key;
     const char* name = sched ? "reference" : (dim == 3 ? "event-q. 3D" : "event-queue");
-    std::printf("%-12s %9d %7.2f %5.2f %6s %8s %4s %13.3g %12.0f %11.4f %11.0f %11.3f %9.3f %13.0f %13.4f\n", name, n,
+    std::printf("%-12s %9d %7.2f %5.2f %6s %8s %4s %13.3g %12.0f %11.4f %11.0f %11.3f %9.3f %13.0f %13.4f %8.1f\n", name, n,
                 vrms / 100.0, skin / 100.0, friction == 1 ? "0.3" : (friction == 2 ? "1e-300" : "0"),
                 shuffled ? "shuffled" : "spatial", sorted ? "on" : "off", f.coll_per_s, f.ns_per_coll, f.rebuild_ms,
-                f.coll_per_step, f.coll_per_step / n, f.step_ms, f.event_ns_per_coll, f.write_back_ms);
+                f.coll_per_step, f.coll_per_step / n, f.step_ms, f.event_ns_per_coll, f.write_back_ms, f.working_set_mb);
   }
   const auto q = results().find({2, 0, 3110, 30, 30, 1, 0, 1}), r = results().find({2, 1, 3110, 30, 30, 1, 0, 1});
   if (q != results().end() && r != results().end()) {
