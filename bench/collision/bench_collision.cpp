@@ -281,9 +281,7 @@ int state_probe(const char* n_arg, const char* steps_arg) {
   }
   return 0;
 }
-}  // namespace
 
-namespace {
 /// `bench_collision --latency`: the time of one dependent read at a random place (a pointer chase
 /// through all 64-byte lines of a buffer in one random cycle) against the size of the buffer, 0.5
 /// to 128 MB. Events read the data of random places of the bed, so this curve, read at the
