@@ -97,20 +97,17 @@ def latency_at(curve, mb):
 
 
 def plot_memory(runs, curve, output):
-    """Event-phase cost against the engine's data, with the latency there; least-squares fit of
-    cost = a + m x latency over all points. Returns (a, m) or None without working_set_mb."""
+    """Event-phase cost against the engine's data, with the latency there, and the least-squares
+    fit of cost = a + m x latency over all points of all runs."""
     pts = [(p[3], p[1]) for run in runs for p in run.values() if p[3] is not None]
-    if len(pts) < 2:
-        print("no working_set_mb counters in the runs: no memory figure")
-        return None
+    data_mb = {n: p[3] for run in runs for n, p in run.items() if p[3] is not None}  # the same in every run
+    if len(data_mb) < 2:
+        print("fewer than two sizes with a working_set_mb counter in the runs: no memory figure")
+        return
     xs = [latency_at(curve, mb) for mb, _ in pts]
     ys = [ns for _, ns in pts]
-    n = len(xs)
-    mx, my = sum(xs) / n, sum(ys) / n
-    sxx = sum((x - mx) ** 2 for x in xs)
-    m = sum((x - mx) * (y - my) for x, y in zip(xs, ys)) / sxx if sxx > 0 else 0.0
-    a = my - m * mx
-    rms = math.sqrt(sum((y - a - m * x) ** 2 for x, y in zip(xs, ys)) / n)
+    m, a = statistics.linear_regression(xs, ys)
+    rms = math.sqrt(sum((y - a - m * x) ** 2 for x, y in zip(xs, ys)) / len(xs))
     fig, ax = plt.subplots(figsize=(6.4, 4.2))
     for k, run in enumerate(runs):
         ns = sorted(size for size in run if run[size][3] is not None)
@@ -137,12 +134,11 @@ def plot_memory(runs, curve, output):
     ax.set_title("event-phase cost and random-read latency against the engine's data")
     fig.tight_layout()
     fig.savefig(output, dpi=120)
-    print(f"cost = a + m x latency(data): a = {a:.1f} ns, m = {m:.3f}, rms residual {rms:.1f} ns over {n} points")
-    for nn in sorted({nn for run in runs for nn in run if run[nn][3] is not None}):
-        mb = next(run[nn][3] for run in runs if nn in run and run[nn][3] is not None)
-        print(f"{nn}: data {mb:.1f} MB, random-read latency there {latency_at(curve, mb):.1f} ns")
+    print(f"cost = a + m x latency(data): a = {a:.1f} ns, m = {m:.3f}, rms residual {rms:.1f} ns over "
+          f"{len(xs)} points")
+    for n in sorted(data_mb):
+        print(f"{n}: data {data_mb[n]:.1f} MB, random-read latency there {latency_at(curve, data_mb[n]):.1f} ns")
     print(f"wrote {output}")
-    return a, m
 
 
 def main():
