@@ -492,6 +492,8 @@ class EngineD final : public Engine::Impl {
     heap_.reserve(n);
     moved_.assign(n, 0);
     cand_.assign(std::max(n, 1), 0);
+    mark_.assign(n, 0u);
+    mark_tag_ = 0;
     slot_of_.assign(n, 0);
     caller_of_.assign(n, 0);
     id_.assign(n, 0);
@@ -714,9 +716,6 @@ class EngineD final : public Engine::Impl {
   void rebuild_list(int i, double t, double lead = 0.0) {
     wrap_into_box(i, t);
     const Vec xi = pos(i, t + lead);
-    int* ri = row(i);
-    for (int k = kFirst; k < kFirst + ri[kNnb]; ++k) remove_neighbour(ri[k], i);
-    ri[kNnb] = ri[kNup] = 0;
     cell_remove(i);
     p_[i].c = xi;
     cell_insert(i);
@@ -729,13 +728,28 @@ class EngineD final : public Engine::Impl {
         nc += (j != i) & within_cutoff(i, j);
       }
     });
+    // The new list mostly repeats the old one, so only the neighbours that left it or came into it
+    // have their rows changed (a removal searches the row). The old neighbours are marked first.
+    if (mark_tag_ >= std::numeric_limits<std::uint32_t>::max() - 2) {  // before the tags wrap
+      std::fill(mark_.begin(), mark_.end(), 0u);
+      mark_tag_ = 0;
+    }
+    const std::uint32_t was = (mark_tag_ += 2), kept = was + 1;
+    int* ri = row(i);
+    for (int k = kFirst; k < kFirst + ri[kNnb]; ++k) mark_[ri[k]] = was;
     bool overflow = nc > cap_;
-    for (int k = 0; k < nc; ++k) overflow |= row(cand[k])[kNnb] == cap_;
+    for (int k = 0; k < nc; ++k) overflow |= (mark_[cand[k]] != was) & (row(cand[k])[kNnb] == cap_);
     if (!overflow) {
       for (int k = 0; k < nc; ++k) {
-        add_neighbour(i, cand[k]);
-        add_neighbour(cand[k], i);
+        const int c = cand[k];
+        if (mark_[c] == was) mark_[c] = kept;
+        else add_neighbour(c, i);
       }
+      for (int k = kFirst; k < kFirst + ri[kNnb]; ++k) {
+        if (mark_[ri[k]] == was) remove_neighbour(ri[k], i);
+      }
+      ri[kNnb] = ri[kNup] = 0;
+      for (int k = 0; k < nc; ++k) add_neighbour(i, cand[k]);
     }
     if (overflow) {  // a denser neighbourhood than ever before: wider lists for everybody
       set_stride(2 * stride_);
@@ -1469,6 +1483,8 @@ class EngineD final : public Engine::Impl {
   std::vector<int> bhead_;   // first particle of each bucket, -1 if empty
   std::vector<int> moved_;
   std::vector<int> cand_;  // rebuild_list(): the new neighbours
+  std::vector<std::uint32_t> mark_;  // rebuild_list(): old neighbours of the list being renewed
+  std::uint32_t mark_tag_ = 0;
   // internal order (slots) against the caller's order, ids and spatial sort
   bool have_ids_ = false;
   std::vector<int> slot_of_;            // caller index -> slot
