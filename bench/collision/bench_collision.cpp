@@ -2,7 +2,8 @@
 // cost per collision from 1e3 to 1e5 particles (and on to 1e6), the per-step prediction rebuild,
 // the speed-up over the paper's recompute-everything scheme at 3110 particles, what the engine's
 // spatial sort does when the caller stores the particles in random order, and the 3D engine on a
-// cube at volume fraction 0.45 (1e3 to 1e5). `--state N STEPS` follows one bed for longer;
+// cube at volume fraction 0.45 (1e3 to 1e5). `--state N STEPS [GAMMA]` follows one bed for longer
+// (GAMMA: driven locally, see Bed::langevin());
 // `--latency` measures this machine's random-read latency against the size of the data read.
 //
 // Bed: spheres of d = 1.545 mm (paper), area fraction 0.72 (3110 particles in 0.0898 x 0.09 m),
@@ -79,6 +80,17 @@ struct Bed {
     }
     const double f = std::sqrt(target_ke / ke);
     for (double& vi : v) vi *= f;
+  }
+  /// Local driving instead of thermostat(): every velocity component relaxes at rate gamma (1/s)
+  /// towards a Maxwellian of v_rms, independently (an Ornstein-Uhlenbeck step, exact over dt), as
+  /// a drag and random gas forces would. Unlike the global rescaling it drives every particle by
+  /// itself, so a cluster is not left cold while the rest of the bed is heated to make up for it.
+  void langevin(double gamma, double dt) {
+    const double a = std::exp(-gamma * dt);
+    const double sigma = std::sqrt(2.0 * target_ke / (m[0] * r.size() * dim) * (1.0 - a * a));
+    std::normal_distribution<double> g(0.0, 1.0);
+    for (std::size_t i = 0; i < r.size(); ++i)
+      for (int k = 0; k < dim; ++k) v[3 * i + k] = a * v[3 * i + k] + sigma * g(rng);
   }
 };
 
@@ -253,28 +265,35 @@ BENCHMARK(BM_EventQueue3D)  // the 3D bed (volume fraction 0.45), default settin
 BENCHMARK(BM_Reference)->Args({3110, 30, 30, 1, 0, 1})->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(10);
 
 namespace {
-/// `bench_collision --state N STEPS`: the sweep's bed of N particles run for STEPS steps with the
+/// `bench_collision --state N STEPS [GAMMA]`: the sweep's bed of N particles run for STEPS steps with the
 /// benchmark's thermostat, one line per 300 steps: collisions per particle and step, list renewals
 /// per collision, event-phase CPU ns per collision, rebuild ms. It shows how the bed's state drifts
 /// and what the cost per collision does with it (docs/collision.md, section 7, "Beyond 1e5").
-int state_probe(const char* n_arg, const char* steps_arg) {
+/// GAMMA > 0 (1/s): the local driving Bed::langevin() instead of the rescaling thermostat.
+int state_probe(const char* n_arg, const char* steps_arg, const char* gamma_arg) {
   const int n = std::atoi(n_arg), steps = std::atoi(steps_arg);
-  if (n < 2 || steps < 300) {
-    std::fprintf(stderr, "bench_collision --state N STEPS: N = '%s' must be >= 2 and STEPS = '%s' >= 300\n", n_arg,
-                 steps_arg);
+  const double gamma = gamma_arg ? std::atof(gamma_arg) : 0.0;
+  if (n < 2 || steps < 300 || !(gamma >= 0.0) || !std::isfinite(gamma)) {
+    std::fprintf(stderr,
+                 "bench_collision --state N STEPS [GAMMA]: N = '%s' must be >= 2, STEPS = '%s' >= 300 and GAMMA = '%s' "
+                 ">= 0 (1/s; 0 or none: the rescaling thermostat)\n",
+                 n_arg, steps_arg, gamma_arg ? gamma_arg : "");
     return 2;
   }
   Bed bed = make_bed(n, 0.3);
   Engine eng(bed_config(bed, Scheduler::EventQueue, 0.3));
   Tally t;
   for (int k = 1; k <= steps; ++k) {
-    t.add(eng.step(kDt, bed.arrays()));
-    bed.thermostat();
+    const StepStats& st = eng.step(kDt, bed.arrays());
+    t.add(st);
+    if (gamma > 0.0) bed.langevin(gamma, kDt);
+    else bed.thermostat();
     if (k % 300 == 0) {
-      std::printf("particles %d steps %5d-%5d: collisions per particle and step %.3f, renewals per collision %.3f, "
-                  "event phase %.0f ns per collision, rebuild %.3f ms\n",
-                  n, k - 299, k, t.collisions / (300.0 * n), t.per_collision(t.renewals), t.event_ns_per_collision(),
-                  1e3 * t.rebuild / 300);
+      // v_rms after the window's last step, before its kick: the bed's temperature
+      std::printf("particles %d steps %5d-%5d: collisions per particle and step %.3f, v_rms %.3f m/s, renewals per "
+                  "collision %.3f, event phase %.0f ns per collision, rebuild %.3f ms\n",
+                  n, k - 299, k, t.collisions / (300.0 * n), std::sqrt(2.0 * st.ke_translational / (n * bed.m[0])),
+                  t.per_collision(t.renewals), t.event_ns_per_collision(), 1e3 * t.rebuild / 300);
       std::fflush(stdout);
       t = Tally{};
     }
@@ -320,11 +339,11 @@ int latency_probe() {
 int main(int argc, char** argv) {
   if (argc == 2 && std::string(argv[1]) == "--latency") return latency_probe();
   if (argc >= 2 && std::string(argv[1]) == "--state") {
-    if (argc != 4) {
-      std::fprintf(stderr, "usage: bench_collision --state N STEPS\n");
+    if (argc != 4 && argc != 5) {
+      std::fprintf(stderr, "usage: bench_collision --state N STEPS [GAMMA]\n");
       return 2;
     }
-    return state_probe(argv[2], argv[3]);
+    return state_probe(argv[2], argv[3], argc == 5 ? argv[4] : nullptr);
   }
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
