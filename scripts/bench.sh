@@ -15,7 +15,8 @@ for exe in "$LECOSIM_BUILD"/bench/*/bench_*; do
     continue
   fi
   say "benchmark $name"
-  if [ "$name" = bench_collision ]; then  # JSON as well, for the scaling figure below
+  if [ "$name" = bench_collision ]; then  # JSON and the machine's latency as well, for the figures below
+    "$exe" --latency | tee "$out/${name}_latency.txt" || die "$name --latency failed"
     "$exe" --benchmark_out="$out/$name.json" --benchmark_out_format=json "$@" | tee "$out/$name.txt" \
       || die "$name failed"
   else
@@ -24,7 +25,8 @@ for exe in "$LECOSIM_BUILD"/bench/*/bench_*; do
 done
 if [ -s "$out/bench_collision.json" ]; then
   "$(lecosim_python)" "$LECOSIM_ROOT/bench/collision/plot_scaling.py" "$out/bench_collision.json" \
-    -o "$out/collision_scaling.png" || die "plot_scaling.py failed on $out/bench_collision.json"
+    -o "$out/collision_scaling.png" --latency "$out/bench_collision_latency.txt" \
+    || die "plot_scaling.py failed on $out/bench_collision.json"
 fi
 [ $found -eq 1 ] || die "no benchmark programs in $LECOSIM_BUILD/bench (is libbenchmark-dev installed?)"
 say "results in $out"
