@@ -160,15 +160,20 @@ struct Figures {
   double event_ns_per_coll = 0, write_back_ms = 0;  // the event phase alone; the copy out per step
   double working_set_mb = 0;  // Engine::working_set_bytes(), 1e6 bytes
 };
-// (dimension, scheduler: 0 event queue, 1 reference, particles, v_rms in cm/s, skin in % of d,
-// friction, shuffled, sort) -> fastest repetition
-using Key = std::tuple<int, int, int, int, int, int, int, int>;
+// (dimension, driving: 0 rescaling thermostat, 1 local (Bed::langevin), scheduler: 0 event queue,
+// 1 reference, particles, v_rms in cm/s, skin in % of d, friction, shuffled, sort) -> fastest repetition
+using Key = std::tuple<int, int, int, int, int, int, int, int, int>;
+/// Relaxation rate of the local driving, 1/s: the beds of 1e3 to 1e5 particles then reach one
+/// stationary state within about 600 steps (docs/collision.md, section 7).
+constexpr double kGamma = 1000.0;
 std::map<Key, Figures>& results() {
   static std::map<Key, Figures> r;
   return r;
 }
 
-void run_bed(benchmark::State& state, Scheduler sched, int dim = 2) {
+/// local: the bed is driven by Bed::langevin() (warm-up 600 steps) instead of the rescaling
+/// thermostat (warm-up 300 steps).
+void run_bed(benchmark::State& state, Scheduler sched, int dim = 2, bool local = false) {
   const int n = static_cast<int>(state.range(0));
   const double vrms = state.range(1) / 100.0;
   Bed bed = make_bed(n, vrms, dim);
@@ -176,11 +181,15 @@ void run_bed(benchmark::State& state, Scheduler sched, int dim = 2) {
   const int friction = static_cast<int>(state.range(3));  // see bed_config
   const int shuffled = state.range(4) > 0 ? static_cast<int>(state.range(4)) : 0;
   const int sorted = state.range(5) >= 0 ? static_cast<int>(state.range(5)) : 1;
-  {  // equilibrate (untimed, 30 ms of bed time) with the event queue: lattice -> dense fluid
+  auto drive = [&bed, local] {
+    if (local) bed.langevin(kGamma, kDt);
+    else bed.thermostat();
+  };
+  {  // equilibrate (untimed, 30 or 60 ms of bed time) with the event queue: lattice -> dense fluid
     Engine warmup(bed_config(bed, Scheduler::EventQueue, 0.3, friction));
-    for (int k = 0; k < 300; ++k) {
+    for (int k = 0; k < (local ? 600 : 300); ++k) {
       warmup.step(kDt, bed.arrays());
-      bed.thermostat();
+      drive();
     }
   }
   if (shuffled) bed.shuffle();
@@ -192,7 +201,7 @@ void run_bed(benchmark::State& state, Scheduler sched, int dim = 2) {
     const StepStats& s = eng.step(kDt, bed.arrays());
     state.SetIterationTime(s.step_cpu_seconds);
     t.add(s);
-    bed.thermostat();
+    drive();
   }
   Figures f;
   f.coll_per_s = t.collisions / t.step;
@@ -213,7 +222,7 @@ void run_bed(benchmark::State& state, Scheduler sched, int dim = 2) {
   state.counters["exits_per_coll"] = t.per_collision(t.renewals);
   state.counters["stale_per_coll"] = t.per_collision(t.stale);
   // Keep the fastest repetition: on a shared machine the minimum is the least disturbed estimate.
-  const Key key{dim, sched == Scheduler::EventQueue ? 0 : 1, n, static_cast<int>(state.range(1)),
+  const Key key{dim, local ? 1 : 0, sched == Scheduler::EventQueue ? 0 : 1, n, static_cast<int>(state.range(1)),
                 static_cast<int>(state.range(2)), friction, shuffled, sorted};
   auto it = results().find(key);
   if (it == results().end() || f.step_ms < it->second.step_ms) results()[key] = f;
@@ -222,6 +231,7 @@ void run_bed(benchmark::State& state, Scheduler sched, int dim = 2) {
 void BM_EventQueue(benchmark::State& state) { run_bed(state, Scheduler::EventQueue); }
 void BM_Reference(benchmark::State& state) { run_bed(state, Scheduler::RecomputeAll); }
 void BM_EventQueue3D(benchmark::State& state) { run_bed(state, Scheduler::EventQueue, 3); }
+void BM_EventQueueDriven(benchmark::State& state) { run_bed(state, Scheduler::EventQueue, 2, true); }
 
 }  // namespace
 
@@ -258,6 +268,11 @@ BENCHMARK(BM_EventQueue)  // frictionless (mu = wall_mu = 0): no angular bookkee
     ->Unit(benchmark::kMillisecond)
     ->Iterations(300);
 BENCHMARK(BM_EventQueue3D)  // the 3D bed (volume fraction 0.45), default settings
+    ->ArgsProduct({{1000, 10000, 100000}, {30}, {30}, {1}, {0}, {1}})
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(300);
+BENCHMARK(BM_EventQueueDriven)  // the size sweep with the beds in one stationary state (local driving)
     ->ArgsProduct({{1000, 10000, 100000}, {30}, {30}, {1}, {0}, {1}})
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond)
@@ -356,22 +371,25 @@ int main(int argc, char** argv) {
               "order", "sort", "collisions/s", "ns/collision", "rebuild ms", "coll./step", "coll./part.", "step ms", "events ns/c.",
               "write-back ms", "data MB");
   for (const auto& [key, f] : results()) {
-    const auto [dim, sched, n, vrms, skin, friction, shuffled, sorted] = key;
-    const char* name = sched ? "reference" : (dim == 3 ? "event-q. 3D" : "event-queue");
+    const auto [dim, local, sched, n, vrms, skin, friction, shuffled, sorted] = key;
+    const char* name = sched ? "reference" : (dim == 3 ? "event-q. 3D" : (local ? "ev.-q. drive" : "event-queue"));
     std::printf("%-12s %9d %7.2f %5.2f %6s %8s %4s %13.3g %12.0f %11.4f %11.0f %11.3f %9.3f %13.0f %13.4f %8.1f\n", name, n,
                 vrms / 100.0, skin / 100.0, friction == 1 ? "0.3" : (friction == 2 ? "1e-300" : "0"),
                 shuffled ? "shuffled" : "spatial", sorted ? "on" : "off", f.coll_per_s, f.ns_per_coll, f.rebuild_ms,
                 f.coll_per_step, f.coll_per_step / n, f.step_ms, f.event_ns_per_coll, f.write_back_ms, f.working_set_mb);
   }
-  const auto q = results().find({2, 0, 3110, 30, 30, 1, 0, 1}), r = results().find({2, 1, 3110, 30, 30, 1, 0, 1});
+  const auto q = results().find({2, 0, 0, 3110, 30, 30, 1, 0, 1}), r = results().find({2, 0, 1, 3110, 30, 30, 1, 0, 1});
   if (q != results().end() && r != results().end()) {
     std::printf("speed-up of the event queue over the reference scheme at 3110 particles: %.0fx per step, "
                 "%.0fx per collision\n",
                 r->second.step_ms / q->second.step_ms, q->second.coll_per_s > 0 ? q->second.coll_per_s / r->second.coll_per_s : 0.0);
   }
-  const auto small = results().find({2, 0, 1000, 30, 30, 1, 0, 1}), large = results().find({2, 0, 100000, 30, 30, 1, 0, 1});
-  if (small != results().end() && large != results().end()) {
-    std::printf("cost per collision 1e5 / 1e3 particles: %.2f (log N: %.2f); the event phase alone: %.2f\n",
+  for (const int local : {0, 1}) {
+    const auto small = results().find({2, local, 0, 1000, 30, 30, 1, 0, 1});
+    const auto large = results().find({2, local, 0, 100000, 30, 30, 1, 0, 1});
+    if (small == results().end() || large == results().end()) continue;
+    std::printf("cost per collision 1e5 / 1e3 particles%s: %.2f (log N: %.2f); the event phase alone: %.2f\n",
+                local ? ", beds driven locally (one stationary state)" : "",
                 large->second.ns_per_coll / small->second.ns_per_coll, std::log(1e5) / std::log(1e3),
                 large->second.event_ns_per_coll / small->second.event_ns_per_coll);
   }
