@@ -214,7 +214,7 @@ class EngineD final : public Engine::Impl {
   std::size_t working_set_bytes() const noexcept override {
     auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
     return bytes(p_) + bytes(ev_) + bytes(dyn_) + bytes(link_) + bytes(nbr_) + bytes(head_) + bytes(heap_) +
-           bytes(bhead_) + bytes(moved_) + bytes(cand_) + bytes(slot_of_);
+           bytes(bhead_) + bytes(moved_) + bytes(cand_) + bytes(mark_) + bytes(slot_of_);
   }
 
   const StepStats& step(double dt, const ParticleArrays& p) override {
