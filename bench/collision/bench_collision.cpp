@@ -92,6 +92,11 @@ struct Bed {
     for (std::size_t i = 0; i < r.size(); ++i)
       for (int k = 0; k < dim; ++k) v[3 * i + k] = a * v[3 * i + k] + sigma * g(rng);
   }
+  /// The caller's kick of every step: langevin(gamma) if gamma > 0, else thermostat().
+  void drive(double gamma, double dt) {
+    if (gamma > 0.0) langevin(gamma, dt);
+    else thermostat();
+  }
 };
 
 /// n spheres in a square (2D, area fraction kPhi) or a cube (3D, volume fraction kPhi3) with walls
@@ -181,15 +186,12 @@ void run_bed(benchmark::State& state, Scheduler sched, int dim = 2, bool local =
   const int friction = static_cast<int>(state.range(3));  // see bed_config
   const int shuffled = state.range(4) > 0 ? static_cast<int>(state.range(4)) : 0;
   const int sorted = state.range(5) >= 0 ? static_cast<int>(state.range(5)) : 1;
-  auto drive = [&bed, local] {
-    if (local) bed.langevin(kGamma, kDt);
-    else bed.thermostat();
-  };
+  const double gamma = local ? kGamma : 0.0;
   {  // equilibrate (untimed, 30 or 60 ms of bed time) with the event queue: lattice -> dense fluid
     Engine warmup(bed_config(bed, Scheduler::EventQueue, 0.3, friction));
     for (int k = 0; k < (local ? 600 : 300); ++k) {
       warmup.step(kDt, bed.arrays());
-      drive();
+      bed.drive(gamma, kDt);
     }
   }
   if (shuffled) bed.shuffle();
@@ -201,7 +203,7 @@ void run_bed(benchmark::State& state, Scheduler sched, int dim = 2, bool local =
     const StepStats& s = eng.step(kDt, bed.arrays());
     state.SetIterationTime(s.step_cpu_seconds);
     t.add(s);
-    drive();
+    bed.drive(gamma, kDt);
   }
   Figures f;
   f.coll_per_s = t.collisions / t.step;
@@ -301,8 +303,7 @@ int state_probe(const char* n_arg, const char* steps_arg, const char* gamma_arg)
   for (int k = 1; k <= steps; ++k) {
     const StepStats& st = eng.step(kDt, bed.arrays());
     t.add(st);
-    if (gamma > 0.0) bed.langevin(gamma, kDt);
-    else bed.thermostat();
+    bed.drive(gamma, kDt);
     if (k % 300 == 0) {
       // v_rms after the window's last step, before its kick: the bed's temperature
       std::printf("particles %d steps %5d-%5d: collisions per particle and step %.3f, v_rms %.3f m/s, renewals per "

@@ -729,12 +729,13 @@ class EngineD final : public Engine::Impl {
       }
     });
     // The new list mostly repeats the old one, so only the neighbours that left it or came into it
-    // have their rows changed (a removal searches the row). The old neighbours are marked first.
-    if (mark_tag_ >= std::numeric_limits<std::uint32_t>::max() - 2) {  // before the tags wrap
+    // have their rows changed (a removal searches the row). The old neighbours are marked first;
+    // those found again are unmarked (0, never a tag).
+    if (mark_tag_ == std::numeric_limits<std::uint32_t>::max()) {  // before the tags wrap
       std::fill(mark_.begin(), mark_.end(), 0u);
       mark_tag_ = 0;
     }
-    const std::uint32_t was = (mark_tag_ += 2), kept = was + 1;
+    const std::uint32_t was = ++mark_tag_;
     int* ri = row(i);
     for (int k = kFirst; k < kFirst + ri[kNnb]; ++k) mark_[ri[k]] = was;
     bool overflow = nc > cap_;
@@ -742,7 +743,7 @@ class EngineD final : public Engine::Impl {
     if (!overflow) {
       for (int k = 0; k < nc; ++k) {
         const int c = cand[k];
-        if (mark_[c] == was) mark_[c] = kept;
+        if (mark_[c] == was) mark_[c] = 0;
         else add_neighbour(c, i);
       }
       for (int k = kFirst; k < kFirst + ri[kNnb]; ++k) {
