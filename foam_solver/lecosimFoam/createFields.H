@@ -184,3 +184,19 @@ volScalarField gasFractionRate
 
 // fvc::reconstruct with the mesh's tensor built once (the mesh does not move)
 const cellReconstruction reconstruct(mesh);
+
+// The pressure gradient the particles feel (particlePressureGradient.H, after each gas step);
+// written with the fields, so that a continued run's first exchange sees the stopped run's last
+// one. A new run starts from the gradient of p (no drag yet).
+volVectorField particlePressureGradient
+(
+    IOobject
+    (
+        "particlePressureGradient",
+        runTime.timeName(),
+        mesh,
+        IOobject::READ_IF_PRESENT,
+        IOobject::AUTO_WRITE
+    ),
+    reconstruct(fvc::snGrad(p)*mesh.magSf())
+);

@@ -32,6 +32,7 @@ Description
 #include "particleCoupling.H"
 #include "solverClocks.H"
 #include "cellReconstruction.H"
+#include "transportFlux.H"
 #include "gasLog.H"
 
 #include <cstdio>
@@ -78,7 +79,7 @@ int main(int argc, char *argv[])
         }
 
         #include "gasFractionUpdate.H"
-        particles.updateExchange(U, p, exchangeImplicit, exchangeExplicit);
+        particles.updateExchange(U, particlePressureGradient, exchangeImplicit, exchangeExplicit);
 
         clocks.gas.start();
 
@@ -98,6 +99,7 @@ int main(int argc, char *argv[])
         {
             #include "gasContinuityErrs.H"
         }
+        #include "particlePressureGradient.H"
         clocks.gas.stop();
 
         // Particles over the same step, with the forces of this step (explicit, as the paper)

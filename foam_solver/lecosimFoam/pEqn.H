@@ -1,12 +1,11 @@
-// Pressure equation from gas continuity, eq. 21: d(eps)/dt + div(eps u) = 0,
-// with u = HbyA - rAU eps grad p (+ body forces).
+// Pressure equation from gas continuity, eq. 21: d(eps)/dt + div(eps u) = 0, with the face
+// flux of the face momentum equation (UEqn.H)
+//   phi = rAUf (rho <eps0/eps>/dt phi0 + <H/eps> + <S_explicit/eps> + rho g - snGrad(p)) . Sf
 {
-    volVectorField HbyA(constrainHbyA(rAU*UEqn.H(), U, p));
-
     surfaceScalarField phiHbyA
     (
         "phiHbyA",
-        fvc::flux(HbyA) + gasFractionf*rhoGas*rAUf*fvc::ddtCorr(U, phi)
+        rAUf*(timeCoefficientf*phi.oldTime() + transportFlux(UEqn, U, gasFraction) + phiForces)
     );
 
     if (p.needReference())
@@ -14,17 +13,14 @@
         adjustPhi(phiHbyA, U, p);
     }
 
-    phiHbyA += phiForces;
-
     // Boundary pressure gradient consistent with the prescribed boundary flux
-    surfaceScalarField epsRAUf("epsRAUf", gasFractionf*rAUf);
-    constrainPressure(p, U, phiHbyA, epsRAUf);
+    constrainPressure(p, U, phiHbyA, rAUf);
 
     while (pimple.correctNonOrthogonal())
     {
         fvScalarMatrix pEqn
         (
-            fvm::laplacian(gasFractionf*epsRAUf, p)
+            fvm::laplacian(gasFractionf*rAUf, p)
          ==
             gasFractionRate + fvc::div(gasFractionf*phiHbyA)
         );
@@ -40,8 +36,10 @@
 
             p.relax();
 
-            U = HbyA
-              + rAU*reconstruct((phiForces - pEqn.flux()/gasFractionf)/rAUf);
+            // The cell velocity from the fluxes: the superficial velocity eps u of a cell is the
+            // mean of its faces' (per direction, on a uniform grid), so that every cell carries
+            // the flux its faces carry, at a jump of the gas fraction too
+            U = reconstruct(alphaPhi)/gasFraction;
             U.correctBoundaryConditions();
         }
     }

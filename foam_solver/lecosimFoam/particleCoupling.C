@@ -169,7 +169,7 @@ void Foam::particleCoupling::updateGasFraction(volScalarField& gasFraction)
 void Foam::particleCoupling::updateExchange
 (
     const volVectorField& U,
-    const volScalarField& p,
+    const volVectorField& pressureGradient,
     volScalarField& exchangeImplicit,
     volVectorField& exchangeExplicit
 )
@@ -182,7 +182,7 @@ void Foam::particleCoupling::updateExchange
     gridMap_->gather(U.primitiveField(), gridVelocity_);
     if (config.pressureGradientForce)
     {
-        gridMap_->gather(fvc::grad(p)().primitiveField(), gridPressureGradient_);
+        gridMap_->gather(pressureGradient.primitiveField(), gridPressureGradient_);
     }
     // div(tau), tau = mu (grad u + grad u^T - 2/3 div u I), the gas stress of eq. 22
     if (config.shearForce)

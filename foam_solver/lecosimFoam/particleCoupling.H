@@ -111,12 +111,13 @@ public:
     //- Particles -> grid: the gas fraction of the current particle positions (collective)
     void updateGasFraction(volScalarField& gasFraction);
 
-    //- Forces on the particles from the gas (U, p) and the gas momentum source,
-    //  split into implicit coefficient and explicit part (collective)
+    //- Forces on the particles from the gas (U, the pressure gradient the particles feel:
+    //  particlePressureGradient.H) and the gas momentum source, split into implicit
+    //  coefficient and explicit part (collective)
     void updateExchange
     (
         const volVectorField& U,
-        const volScalarField& p,
+        const volVectorField& pressureGradient,
         volScalarField& exchangeImplicit,
         volVectorField& exchangeExplicit
     );

@@ -13,6 +13,14 @@ eps the gas fraction the porosity strategy gives the cell. beta: Wen & Yu (eqs. 
 Gidaspow (Ergun for eps < 0.8, Wen & Yu above). With Gidaspow on the 3D volume fraction the
 expected gradient is the Ergun equation itself, which the script also reports beside Wen & Yu.
 
+The gas velocity the particles see: in every cell, the bed's end rows and the gas rows next to
+the bed included, eps_g U_y equals the superficial velocity U_s and U_x is 0, to 1e-6 of U_s (the
+flow is one-dimensional and steady, so continuity gives every face the flux U_s; what is left is
+the pressure solver's tolerance, 1e-10 of its normalised residual, measured 1e-8). This catches
+an odd-even wiggle, or end rows carrying less than U_s (the cell velocity of the momentum
+equation did both before the solver's face-momentum form: end rows 13 % low, the rows next to the
+bed alternating 0.51 / 0.35 / 0.41 m/s for 0.4).
+
 usage: check_packed_bed.py SOLVER CASE_TEMPLATE WORKDIR
 """
 import math
@@ -85,7 +93,9 @@ def run_case(solver, template, case, law, strategy, U):
     eps = foamcase.read_internal_field(os.path.join(case, t, "gasFraction")).reshape(ny, nx)
     y = (np.arange(ny) + 0.5) * DY
     inner = (y > 0.125) & (y < 0.175)  # two cells away from the bed's ends
-    return np.polyfit(y[inner], p[inner], 1)[0], eps[inner].mean()
+    u = foamcase.read_internal_field(os.path.join(case, t, "U"))
+    superficial_error = max(np.max(np.abs(eps.ravel() * u[:, 1] - U)), np.max(np.abs(u[:, 0]))) / U
+    return np.polyfit(y[inner], p[inner], 1)[0], eps[inner].mean(), superficial_error
 
 
 def main():
@@ -93,18 +103,20 @@ def main():
     runs = [("WenYu", s, U) for s in ("A", "B", "XuYu", "3D") for U in (0.1, 0.4, 0.7)]
     runs += [("Gidaspow", "3D", U) for U in (0.1, 0.7)]
     failures = []
-    print("%-9s %-5s %5s %8s %14s %14s %9s %14s" % ("drag", "eps", "U", "eps_g", "dp/dy solver", "dp/dy law", "rel.err", "Ergun"))
+    print("%-9s %-5s %5s %8s %14s %14s %9s %14s %12s" % ("drag", "eps", "U", "eps_g", "dp/dy solver", "dp/dy law",
+                                                        "rel.err", "Ergun", "eps_g U-U_s"))
     for law, strategy, U in runs:
         case = os.path.join(work, "packed_%s_%s_%g" % (law, strategy, U))
-        got, eps_solver = run_case(solver, template, case, law, strategy, U)
+        got, eps_solver, superficial_error = run_case(solver, template, case, law, strategy, U)
         eps = gas_fraction(strategy)
         want = expected_gradient(law, strategy, U)
         err = abs(got - want) / abs(want)
-        ok = err < 0.01 and abs(eps_solver - eps) < 1e-9
-        print("%-9s %-5s %5.2f %8.5f %14.2f %14.2f %9.2e %14.2f %s" % (
-            law, strategy, U, eps_solver, got, want, err, ergun_gradient(eps, U), "ok" if ok else "FAIL"))
+        ok = err < 0.01 and abs(eps_solver - eps) < 1e-9 and superficial_error < 1e-6
+        print("%-9s %-5s %5.2f %8.5f %14.2f %14.2f %9.2e %14.2f %12.2e %s" % (
+            law, strategy, U, eps_solver, got, want, err, ergun_gradient(eps, U), superficial_error,
+            "ok" if ok else "FAIL"))
         if not ok:
-            failures.append("%s/%s/U=%g" % (law, strategy, U))
+            failures.append("%s/%s/U=%g%s" % (law, strategy, U, " (eps_g U against U_s)" if superficial_error >= 1e-6 else ""))
     # Wen-Yu against Ergun in a packed bed (reported, not asserted: they are different laws)
     eps3d = gas_fraction("3D")
     for U in (0.1, 0.7):

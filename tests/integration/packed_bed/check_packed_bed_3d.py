@@ -21,6 +21,13 @@ one cell across the depth D (both walls on the cell) and -8 mu u / D^2 with two 
 wall each). The test checks both gradients against the law and the noSlip - slip difference
 against this wall term.
 
+The gas velocity the particles see: in every cell, the bed's end rows (and the gas rows next to
+them) included, eps_g U_y equals U_s and U_x, U_z are 0, to 1e-5 of U_s, as in
+check_packed_bed.py (whose periodic sides give 1e-8). Here the cells on the slip side walls carry
+a steady antisymmetric cross flow of about 5e-7 m/s at the bed's ends, where U_y jumps across a
+face (the discretisation's at the wall; the solver before its face-momentum form had the same),
+which moves eps_g U_y by up to 2.7e-6 of U_s.
+
 Solvers: sparseCholesky (serial, direct) and PCG; one case also on two MPI ranks (decomposed into
 two slabs of rows, PCG), against its serial run.
 
@@ -90,6 +97,14 @@ def measured_gradient(case, nz):
     return np.polyfit(y[inner], p[inner], 1)[0], eps[:, inner, :], p
 
 
+def superficial_error(case, U):
+    """Largest |eps_g U_y - U_s| and |U_x|, |U_z| over all cells, relative to U_s."""
+    t = foamcase.latest_time(case)
+    u = foamcase.read_internal_field(os.path.join(case, t, "U"))
+    eps = foamcase.read_internal_field(os.path.join(case, t, "gasFraction"))
+    return max(np.max(np.abs(eps * u[:, 1] - U)), np.max(np.abs(u[:, [0, 2]]))) / U
+
+
 def make_case(template, case, law, U, nz, walls, p_solver, end_time=None):
     foamcase.copy_case(template, case, {"@U@": repr(U), "@DRAG@": law, "@STRATEGY@": "3D",
                                         "@NZ@": str(nz), "@FRONT_BACK@": walls, "@P_SOLVER@": p_solver})
@@ -128,8 +143,8 @@ def main():
     got = {}
     print("bed gas fraction eps_g = %.5f (3D volume fraction of %d spheres per 10 x 10 x 8 mm)"
           % (EPS, LATTICE[0] * LATTICE[1] * LATTICE[2]))
-    print("%-9s %5s %3s %-7s %-15s %14s %14s %9s %12s" % (
-        "drag", "U", "nz", "walls", "p solver", "dp/dy solver", "dp/dy law", "rel.err", "wall term"))
+    print("%-9s %5s %3s %-7s %-15s %14s %14s %9s %12s %12s" % (
+        "drag", "U", "nz", "walls", "p solver", "dp/dy solver", "dp/dy law", "rel.err", "wall term", "eps_g U-U_s"))
     for law, U, nz, walls, p_solver in runs:
         case = os.path.join(work, "packed3d_%s_%g_nz%d_%s_%s" % (law, U, nz, walls, p_solver))
         make_case(template, case, law, U, nz, walls, p_solver)
@@ -138,11 +153,13 @@ def main():
         want = expected_gradient(law, U, nz, walls)
         err = abs(g - want) / abs(want)
         eps_ok = np.all(np.abs(eps - EPS) < 1e-9)
-        ok = err < 1e-3 and eps_ok
-        print("%-9s %5.2f %3d %-7s %-15s %14.3f %14.3f %9.2e %12.4f %s" % (
-            law, U, nz, walls, p_solver, g, want, err, wall_gradient(U, nz, walls), "ok" if ok else "FAIL"))
+        flux_error = superficial_error(case, U)
+        ok = err < 1e-3 and eps_ok and flux_error < 1e-5
+        print("%-9s %5.2f %3d %-7s %-15s %14.3f %14.3f %9.2e %12.4f %12.2e %s" % (
+            law, U, nz, walls, p_solver, g, want, err, wall_gradient(U, nz, walls), flux_error, "ok" if ok else "FAIL"))
         if not ok:
-            failures.append("%s U=%g nz=%d %s %s%s" % (law, U, nz, walls, p_solver, "" if eps_ok else " (gas fraction)"))
+            failures.append("%s U=%g nz=%d %s %s%s%s" % (law, U, nz, walls, p_solver, "" if eps_ok else " (gas fraction)",
+                                                       "" if flux_error < 1e-5 else " (eps_g U against U_s)"))
         got[(law, U, nz, walls)] = g
 
     # The front/back no-slip walls' share: noSlip minus slip against the wall term

@@ -27,7 +27,7 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 import foamcase  # noqa: E402
 from runs import WALL_TIMES, particles_at, run  # noqa: E402
 
-T = 0.04
+T = 0.08   # long enough that the bed's particles change bins, so the continued run stores them in another order
 
 
 def main():
