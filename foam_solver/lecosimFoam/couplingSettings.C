@@ -49,7 +49,10 @@ const Foam::wordList Foam::couplingSettings::keywords
     "minGasFraction",
     "maxGasFraction",
     "shearForce",
-    "pressureGradientForce"
+    "pressureGradientForce",
+    "smoothing",
+    "smoothingLength",
+    "coupling"
 });
 
 
@@ -113,11 +116,25 @@ Foam::couplingSettings::couplingSettings
     c.interpolation = modelName("interpolation", c.interpolation);
     c.porosityParameters.nu = dict_.getOrDefault<scalar>("nu", c.porosityParameters.nu);
     c.porosityParameters.depth = dict_.getOrDefault<scalar>("depth", c.porosityParameters.depth);
+    c.smoothing = modelName("smoothing", c.smoothing);
+    c.smoothingLength = dict_.getOrDefault<scalar>("smoothingLength", c.smoothingLength);
+    c.coupling = modelName("coupling", c.coupling);
     c.minGasFraction = dict_.getOrDefault<scalar>("minGasFraction", c.minGasFraction);
     c.maxGasFraction = dict_.getOrDefault<scalar>("maxGasFraction", c.maxGasFraction);
     // Eq. 1's terms beyond drag: each costs only when on
     c.shearForce = readSwitch(dict_, "shearForce", c.shearForce);
     c.pressureGradientForce = readSwitch(dict_, "pressureGradientForce", c.pressureGradientForce);
+
+    // smoothingLength is the kernel width of smoothing diffusion; the other smoothings would
+    // ignore it without a word
+    if (dict_.found("smoothingLength", keyType::LITERAL) && c.smoothing != "diffusion")
+    {
+        FatalIOErrorInFunction(dict_)
+            << "constant/couplingProperties: smoothingLength " << c.smoothingLength
+            << " is given but smoothing is " << c.smoothing.c_str() << ": the length is that of"
+            << " smoothing diffusion (the kernel's width L [m]); set smoothing diffusion, or"
+            << " remove smoothingLength" << exit(FatalIOError);
+    }
 
     // Values and model names as the coupler checks them (unknown names list the valid ones),
     // here on every rank, before LIGGGHTS starts

@@ -20,6 +20,9 @@ Description
         maxGasFraction   1;
         shearForce       off;            // V div(tau) on the particles (eq. 1)
         pressureGradientForce on;        // - V grad p on the particles (eq. 1)
+        smoothing        none;           // none | diffusion (docs/coupler.md section 5)
+        smoothingLength  0;              // [m], the diffusion's kernel width L
+        coupling         conservative;   // conservative | paper (docs/coupler.md section 9)
 
     Every keyword but particles (and liggghtsScript with particles on) is
     optional, with the coupler's default (lecosim::coupler::ExchangeConfig,
