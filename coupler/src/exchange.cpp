@@ -49,6 +49,7 @@ Exchange::Exchange(UniformGrid grid, ExchangeConfig config, ExchangeModels model
   explicitSource_.assign(3 * cells, 0.0);
   cellState_.resize(cells);
   cellSource_.resize(cells);
+  clamped_.assign(cells, 0);
   batch_ = std::make_unique<Batch>();
   if (!models_.coupling->conservative()) gasShare_.assign(cells, 0.0);
   // the grid box per coordinate of a batch's positions (z open on a 2D grid: not checked)
@@ -128,6 +129,22 @@ void Exchange::failForce(const ParticlesView& p, std::size_t first, std::size_t 
 }
 
 void Exchange::computeGasFraction(const ParticlesView& particles) {
+  depositSolids(particles);
+  finishGasFraction();
+}
+
+void Exchange::computeForces(const ParticlesView& particles, const GasFieldsView& gas) {
+  depositForces(particles, gas);
+  finishSources();
+}
+
+Exchange::CellSums Exchange::cellSums() {
+  return {{cellArea_.data(), cellArea_.size()},
+          {cellVolume_.data(), cellVolume_.size()},
+          {&cellSource_.data()->dragCoefficient, 4 * cellSource_.size()}};
+}
+
+void Exchange::depositSolids(const ParticlesView& particles) {
   const std::size_t n = checkParticles(particles);
   const bool planar = grid_.is2D();
   std::fill(cellVolume_.begin(), cellVolume_.end(), 0.0);
@@ -144,6 +161,11 @@ void Exchange::computeGasFraction(const ParticlesView& particles) {
     kernels::deposit(batch.stencils, batch.diameter.data(), count, cellVolume,
                      planar ? cellArea : nullptr);
   }
+  countedParticles_ = n;
+}
+
+void Exchange::finishGasFraction() {
+  const bool planar = grid_.is2D();
   const Smoothing& smoothing = *models_.smoothing;
   if (!smoothing.isIdentity()) {
     if (planar) smoothing.smooth(grid_, cellArea_.data(), 1);
@@ -158,7 +180,8 @@ void Exchange::computeGasFraction(const ParticlesView& particles) {
     const double eps = models_.porosity->gasFraction({areaFraction, cellVolume_[c], area, volume});
     assert(!std::isnan(eps));
     const double clamped = std::clamp(eps, config_.minGasFraction, config_.maxGasFraction);
-    clampedCellCount_ += clamped != eps;
+    clamped_[c] = clamped != eps;
+    clampedCellCount_ += clamped_[c];
     gasFraction_[c] = clamped;
   }
   // the coupling's share of each cell, from what the gas sees and what was counted there
@@ -168,10 +191,9 @@ void Exchange::computeGasFraction(const ParticlesView& particles) {
       gasShare_[c] = solidsFraction2D_[c] > 0.0
                          ? coupling.gasShare(gasFraction_[c], solidsFraction2D_[c])
                          : 0.0;  // no particle has its centre there
-  countedParticles_ = n;
 }
 
-void Exchange::computeForces(const ParticlesView& particles, const GasFieldsView& gas) {
+void Exchange::depositForces(const ParticlesView& particles, const GasFieldsView& gas) {
   const std::size_t n = checkParticles(particles);
   if (countedParticles_ != n)
     failInput("number of particles", std::to_string(n),
@@ -258,6 +280,11 @@ void Exchange::computeForces(const ParticlesView& particles, const GasFieldsView
     kernels::distribute(batch.stencils, reaction, velocity + 3 * first, count,
                         &cellSource_.data()->dragCoefficient);
   }
+}
+
+void Exchange::finishSources() {
+  const std::size_t cells = grid_.cellCount();
+  const Smoothing& smoothing = *models_.smoothing;
   if (!smoothing.isIdentity()) {
     smoothing.smooth(grid_, &cellSource_.data()->dragCoefficient, 4);
   }

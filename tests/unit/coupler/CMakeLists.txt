@@ -6,5 +6,11 @@ lecosim_add_gtest(coupler_unit_tests
           test_coupling.cpp
   LIBS lecosim::coupler
   LABELS unit)
+# the blocks of a decomposed grid, each in its own thread, their halo messages in memory
+find_package(Threads REQUIRED)
+lecosim_add_gtest(coupler_block_exchange_tests
+  SOURCES test_block_exchange.cpp
+  LIBS lecosim::coupler Threads::Threads
+  LABELS unit parallel)
 add_subdirectory(bad_input)
 add_subdirectory(allocation)

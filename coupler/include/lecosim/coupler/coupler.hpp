@@ -6,6 +6,7 @@
 #include "lecosim/coupler/drag.hpp"
 #include "lecosim/coupler/error.hpp"
 #include "lecosim/coupler/exchange.hpp"
+#include "lecosim/coupler/block_exchange.hpp"
 #include "lecosim/coupler/geometry.hpp"
 #include "lecosim/coupler/grid.hpp"
 #include "lecosim/coupler/porosity.hpp"

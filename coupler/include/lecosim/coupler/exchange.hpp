@@ -153,6 +153,32 @@ class Exchange {
     computeForces(particles, gas);
   }
 
+  /// Steps 1 and 3 in two parts each, for an exchange on a block of a decomposed grid
+  /// (BlockExchange, block_exchange.hpp), which completes the sums of the cells its neighbours
+  /// share between the parts (cellSums()): first the particles' sums into every cell their weights
+  /// reach, then what follows from the cells' sums alone (smoothing, porosity strategy and clamp;
+  /// smoothing and sources per unit volume). computeGasFraction = depositSolids + finishGasFraction,
+  /// computeForces = depositForces + finishSources.
+  void depositSolids(const ParticlesView& particles);
+  void finishGasFraction();
+  void depositForces(const ParticlesView& particles, const GasFieldsView& gas);
+  void finishSources();
+
+  /// The per-cell sums between the parts: the solids' disc area per cell [m^2] (2D grids; empty
+  /// on 3D ones) and sphere volume [m^3]; the drag reaction, 4 per cell: sum_i w_ic K_i [kg/s] and
+  /// sum_i w_ic K_i v_i [N] (times each particle's gas share if the coupling is not conservative).
+  struct CellSums {
+    Span<double> solidsArea, solidsVolume, reaction;
+  };
+  CellSums cellSums();
+  /// Between finishGasFraction and depositForces: the gas fraction and the coupling's gas share
+  /// (empty for a conservative coupling) per cell, to give cells the block does not own their
+  /// owner's values.
+  Span<double> gasFractionOfCells() { return {gasFraction_.data(), gasFraction_.size()}; }
+  Span<double> gasShareOfCells() { return {gasShare_.data(), gasShare_.size()}; }
+  /// Whether each cell's gas fraction was clamped in the last step 1 (1) or not (0).
+  const std::vector<unsigned char>& clampedCells() const { return clamped_; }
+
   const UniformGrid& grid() const { return grid_; }
   const ExchangeConfig& config() const { return config_; }
   const ExchangeModels& models() const { return models_; }
@@ -230,6 +256,7 @@ class Exchange {
   std::unique_ptr<Batch> batch_;
   std::array<double, 3 * Batch::size> batchLower_, batchUpper_;  // the grid box, per coordinate
   std::size_t clampedCellCount_ = 0;
+  std::vector<unsigned char> clamped_;  // per cell, of the last step 1
   static constexpr std::size_t notCounted = std::size_t(-1);
   std::size_t countedParticles_ = notCounted;  // particles of the last step 1
   // per particle

@@ -28,6 +28,9 @@ class Smoothing {
   virtual void smooth(const UniformGrid& grid, double* data, int components) const = 0;
   /// Whether smooth() leaves every field as it is ("none", or a length of 0).
   virtual bool isIdentity() const = 0;
+  /// How many cells away, along `direction` of `grid`, a smoothed cell's value depends on values
+  /// (0 for none): the rows of the neighbours a block of a decomposed grid needs (BlockExchange).
+  virtual int reach(const UniformGrid& grid, int direction) const = 0;
 };
 
 /// "none": no smoothing, the cloud-in-cell (or centre-counting) values as they are.
@@ -36,6 +39,7 @@ class NoSmoothing final : public Smoothing {
   void check(const UniformGrid&) const override {}
   void smooth(const UniformGrid&, double*, int) const override {}
   bool isIdentity() const override { return true; }
+  int reach(const UniformGrid&, int) const override { return 0; }
 };
 
 /// "diffusion": the diffusion equation df/dt = laplacian f with zero flux through the walls,
@@ -53,6 +57,10 @@ class DiffusionSmoothing final : public Smoothing {
   void check(const UniformGrid& grid) const override;
   void smooth(const UniformGrid& grid, double* data, int components) const override;
   bool isIdentity() const override { return length_ == 0.0; }
+  /// One cell per explicit step.
+  int reach(const UniformGrid& grid, int direction) const override {
+    return passes(grid, direction).count;
+  }
 
   double length() const { return length_; }
   /// The explicit steps in one direction: their number and r.

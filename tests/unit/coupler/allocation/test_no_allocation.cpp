@@ -5,6 +5,7 @@
 #include <new>
 
 #include "../test_support.hpp"
+#include "lecosim/coupler/block_exchange.hpp"
 
 namespace {
 long allocations = 0;  // test instrumentation only
@@ -45,6 +46,36 @@ TEST(Allocation, RepeatedExchangesAllocateNothing) {
         for (int step = 0; step < 5; ++step) e.exchange(particles, gas);
         EXPECT_EQ(allocations - before, 0) << scheme << " " << smoothing;
       }
+}
+
+// A block between two neighbours (their messages: zeros of the same length) allocates nothing per
+// step either: its messages and halo fields live in the BlockExchange.
+TEST(Allocation, RepeatedBlockExchangesAllocateNothing) {
+  struct Zeros final : HaloTransport {
+    void exchange(const HaloMessages&, HaloMessages& receive) override {
+      for (auto& side : receive.side) std::fill(side.begin(), side.end(), 0.0);
+    }
+  } transport;
+  const UniformGrid g = testing::paperGrid();
+  for (const auto& smoothing : smoothings().names()) {
+    ExchangeConfig config;
+    config.smoothing = smoothing;
+    config.smoothingLength = 0.012;
+    config.coupling = smoothing == "none" ? "conservative" : "paper";
+    BlockExchange block(g, {10, 20}, config);
+    const UniformGrid own({0.0, 10 * g.spacing().y(), g.origin().z()}, g.spacing(), {9, 20, 1});
+    const testing::Particles p = testing::randomParticles(own, 2000, 1.5e-3);
+    const auto u = testing::cellField(own, [](const Eigen::Vector3d& x) { return x; });
+    const GasFieldsView gas{u, u, {}};
+    block.computeGasFraction(p.view(), transport);  // sizes the buffers
+    block.computeForces(p.view(), gas, transport);
+    const long before = allocations;
+    for (int step = 0; step < 5; ++step) {
+      block.computeGasFraction(p.view(), transport);
+      block.computeForces(p.view(), gas, transport);
+    }
+    EXPECT_EQ(allocations - before, 0) << smoothing;
+  }
 }
 
 }  // namespace
