@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "atom.h"
+#include "comm.h"
 #include "domain.h"
 #include "fix_couple_gas.h"
 #include "lecosim/coupler/geometry.hpp"
@@ -14,6 +15,7 @@
 #include "lammps.h"
 #include "lecosim_styles.h"
 #include "integrate.h"
+#include "irregular.h"
 #include "modify.h"
 #include "output.h"
 #include "update.h"
@@ -55,6 +57,39 @@ void sortById(const LAMMPS_NS::Atom &atom, std::vector<int> &order, std::vector<
   std::size_t k = 0;
   for (const int i : slot)
     if (i >= 0) order[k++] = i;
+}
+
+// LIGGGHTS' subdomains as slabs along y cut at `cuts` [m]: what LAMMPS' balance command does for
+// user-given cuts (LIGGGHTS 3.8 has none): the splits, this rank's subdomain, the atoms to their
+// new owners. The processor grid must be 1 x N x 1.
+void cutSlabs(LAMMPS_NS::LAMMPS &lmp, const std::vector<double> &cuts, const std::string &script) {
+  LAMMPS_NS::Comm &comm = *lmp.comm;
+  LAMMPS_NS::Domain &domain = *lmp.domain;
+  const int n = static_cast<int>(cuts.size()) + 1;
+  const int *grid = comm.procgrid;
+  if (grid[0] != 1 || grid[1] != n || grid[2] != 1)
+    throw std::runtime_error(
+        "LIGGGHTS' processor grid is " + std::to_string(grid[0]) + " x " + std::to_string(grid[1]) +
+        " x " + std::to_string(grid[2]) + " but the gas is decomposed into " + std::to_string(n) +
+        " slabs of rows along y: the coupling needs 1 x " + std::to_string(n) +
+        " x 1 (remove the processors command of '" + script + "'; the session sets it)");
+  const double lower = domain.boxlo[1], height = domain.prd[1];
+  double previous = lower;
+  for (const double cut : cuts) {
+    if (!(cut > previous && cut < domain.boxhi[1]))
+      throw std::runtime_error("slab cut at y = " + std::to_string(cut) +
+                               " m: the cuts must rise inside the box (" + std::to_string(lower) +
+                               ", " + std::to_string(domain.boxhi[1]) + ") m");
+    previous = cut;
+  }
+  comm.uniform = 0;
+  comm.ysplit[0] = 0.0;
+  for (int i = 1; i < n; ++i) comm.ysplit[i] = (cuts[i - 1] - lower) / height;
+  comm.ysplit[n] = 1.0;
+  domain.set_local_box();
+  domain.pbc();
+  LAMMPS_NS::Irregular irregular(&lmp);
+  irregular.migrate_atoms();
 }
 
 }  // namespace
@@ -103,7 +138,19 @@ LiggghtsSession::LiggghtsSession(const LiggghtsSessionOptions &options, MPI_Comm
   auto args = argv(words);
   impl_->lmp = new LAMMPS_NS::LAMMPS(static_cast<int>(args.size()), args.data(), comm);
   registerStyles(impl_->lmp);
+  const bool slabs = !options.slabCutsY.empty();
+  if (slabs)
+    impl_->lmp->input->one(
+        ("processors 1 " + std::to_string(options.slabCutsY.size() + 1) + " 1").c_str());
   impl_->lmp->input->file(options.inputScript.c_str());
+  if (slabs) {
+    try {
+      cutSlabs(*impl_->lmp, options.slabCutsY, options.inputScript);
+    } catch (...) {
+      delete impl_->lmp;
+      throw;
+    }
+  }
 
   LAMMPS_NS::Modify *modify = impl_->lmp->modify;
   for (int i = 0; i < modify->nfix; ++i)
@@ -180,6 +227,15 @@ std::array<double, 3> LiggghtsSession::boxUpper() const {
 std::array<bool, 3> LiggghtsSession::periodic() const {
   const LAMMPS_NS::Domain *d = impl_->lmp->domain;
   return {d->xperiodic != 0, d->yperiodic != 0, d->zperiodic != 0};
+}
+
+std::array<double, 3> LiggghtsSession::subdomainLower() const {
+  const double *b = impl_->lmp->domain->sublo;
+  return {b[0], b[1], b[2]};
+}
+std::array<double, 3> LiggghtsSession::subdomainUpper() const {
+  const double *b = impl_->lmp->domain->subhi;
+  return {b[0], b[1], b[2]};
 }
 
 std::size_t LiggghtsSession::particleCount() const {

@@ -35,6 +35,11 @@ struct LiggghtsSessionOptions {
   std::string couplingFixStyle = "couple/gas";
   // Index-style variables defined before the script is read (LIGGGHTS' -var name value).
   std::vector<std::pair<std::string, std::string>> variables;
+  // LIGGGHTS' subdomains as slabs along y, cut at these heights [m] (ascending, inside the box,
+  // one fewer than the ranks of comm): "processors 1 N 1" before the script, and after it the
+  // cuts moved there and the atoms migrated (LIGGGHTS 3.8 has no balance command), so that each
+  // rank's particles are those of its gas cells. Empty: LIGGGHTS' own decomposition.
+  std::vector<double> slabCutsY;
 };
 
 class LiggghtsSession {
@@ -60,8 +65,11 @@ class LiggghtsSession {
   std::array<double, 3> boxLower() const;
   std::array<double, 3> boxUpper() const;
   std::array<bool, 3> periodic() const;
+  // This rank's subdomain (LIGGGHTS' sublo, subhi): the particles it owns, once migrated.
+  std::array<double, 3> subdomainLower() const;
+  std::array<double, 3> subdomainUpper() const;
 
-  std::size_t particleCount() const;  // local particles
+  std::size_t particleCount() const;  // local particles (this rank's)
   // Positions, velocities, radii and densities of the local particles in the order of their
   // atom IDs (copied: LIGGGHTS' own storage order changes with its atom sort and read_restart,
   // and the coupler's sums over particles must not, or a continued run would differ from an
