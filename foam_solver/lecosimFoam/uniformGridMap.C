@@ -53,7 +53,10 @@ Foam::uniformGridMap::uniformGridMap(const fvMesh& mesh, const int dimension)
 :
     grid_(uniformGridOfMesh(mesh, dimension)),
     cells_(mesh.nCells()),
-    gridCell_()
+    gridCell_(),
+    localGridCell_(),
+    block_(),
+    blockCell_()
 {
     // The grid cell holding each centre of this rank (-1: outside the grid)
     const vectorField& centres = mesh.C().primitiveField();
@@ -75,6 +78,7 @@ Foam::uniformGridMap::uniformGridMap(const fvMesh& mesh, const int dimension)
         }
     }
     cells_.gather(local, gridCell_);
+    localGridCell_ = local;
     List<vector> allCentres;
     cells_.gather(centres, allCentres);
     if (!Pstream::master())
@@ -123,4 +127,81 @@ Foam::uniformGridMap::uniformGridMap(const fvMesh& mesh, const int dimension)
             << " x " << n[2] << " cells of its bounding box one to one" << hint
             << exit(FatalError);
     }
+}
+
+
+lecosim::coupler::GridBlock Foam::uniformGridMap::rowBlock()
+{
+    // The rows of this rank's cells (the constructor has checked the cells one to one)
+    const auto& n = grid_.cells();
+    const label perRow = label(n[0]*n[2]);
+    label lowest = labelMax, highest = -1;
+    for (const label c : localGridCell_)
+    {
+        const label j = (c/label(n[0])) % label(n[1]);
+        lowest = min(lowest, j);
+        highest = max(highest, j);
+    }
+    const label rows = highest - lowest + 1;
+    const bool wholeRows = localGridCell_.size() == rows*perRow;
+
+    // Every rank's rows, everywhere: the slabs must follow each other with the rank
+    List<labelPair> all(Pstream::nProcs());
+    all[Pstream::myProcNo()] = labelPair(wholeRows ? lowest : -1, rows);
+    Pstream::gatherList(all);
+    Pstream::scatterList(all);
+    label next = 0;
+    forAll(all, proci)
+    {
+        if (all[proci].first() != next)
+        {
+            FatalErrorInFunction
+                << "particleDecomposition slabs needs the gas decomposed into slabs of whole"
+                << " rows of the " << n[0] << " x " << n[1] << " x " << n[2] << " grid,"
+                << " rising with the processor number (system/decomposeParDict: method simple;"
+                << " simpleCoeffs { n (1 " << Pstream::nProcs() << " 1); }, at most "
+                << n[1] << " subdomains), but processor " << proci
+                << (all[proci].first() < 0
+                  ? std::string(" holds cells that are not whole rows")
+                  : " holds rows from " + std::to_string(all[proci].first()) + " where "
+                    + std::to_string(next) + " was expected").c_str()
+                << ". Other decompositions (columns, blocks, scotch) are refused: LIGGGHTS'"
+                << " subdomains follow the gas's as slabs along y; particleDecomposition"
+                << " master runs the particles on the master with any decomposition"
+                << exit(FatalError);
+        }
+        next += all[proci].second();
+    }
+
+    firstRows_.setSize(all.size());
+    forAll(all, proci)
+    {
+        firstRows_[proci] = all[proci].first();
+    }
+    block_.firstRow = std::size_t(lowest);
+    block_.rows = std::size_t(rows);
+    blockCell_.setSize(localGridCell_.size());
+    forAll(localGridCell_, celli)
+    {
+        const label c = localGridCell_[celli];
+        const label i = c % label(n[0]);
+        const label j = (c/label(n[0])) % label(n[1]);
+        const label k = c/(label(n[0])*label(n[1]));
+        blockCell_[celli] = i + label(n[0])*((j - lowest) + rows*k);
+    }
+    return block_;
+}
+
+
+std::vector<double> Foam::uniformGridMap::rowCutsY() const
+{
+    std::vector<double> cuts;
+    for (label proci = 1; proci < firstRows_.size(); ++proci)
+    {
+        cuts.push_back
+        (
+            grid_.origin().y() + double(firstRows_[proci])*grid_.spacing().y()
+        );
+    }
+    return cuts;
 }

@@ -29,6 +29,7 @@ SourceFiles
 
 #include <vector>
 
+#include "lecosim/coupler/block_exchange.hpp"
 #include "lecosim/coupler/grid.hpp"
 
 namespace Foam
@@ -49,6 +50,16 @@ class uniformGridMap
 
     //- Master: the grid cell of each cell of cells_; empty on the other ranks
     labelList gridCell_;
+
+    //- The grid cell of each of this rank's cells
+    labelList localGridCell_;
+
+    //- This rank's rows (set by rowBlock) and, per local cell, its own cell in them
+    lecosim::coupler::GridBlock block_;
+    labelList blockCell_;
+
+    //- Every rank's first row (set by rowBlock)
+    labelList firstRows_;
 
 public:
 
@@ -100,6 +111,49 @@ public:
             }
         }
         cells_.scatter(all, local);
+    }
+
+    //- Collective. This rank's cells as the slab of whole rows [firstRow, firstRow + rows),
+    //  the slabs rising with the rank (what decomposePar's simple method with n (1 N 1)
+    //  gives); FatalError naming the decomposition otherwise
+    lecosim::coupler::GridBlock rowBlock();
+
+    //- Where the slabs meet, y [m] of the lower face of every rank's slab but the
+    //  first's (after rowBlock; LIGGGHTS' subdomains are cut there)
+    std::vector<double> rowCutsY() const;
+
+    //- The rank's rows (after rowBlock)
+    const lecosim::coupler::GridBlock& block() const { return block_; }
+
+    //- This rank's field in the slab's own cell order (after rowBlock), nComponents per cell
+    template<class Type>
+    void toBlock(const UList<Type>& local, std::vector<double>& block) const
+    {
+        constexpr direction nCmpt = pTraits<Type>::nComponents;
+        block.resize(nCmpt*std::size_t(local.size()));
+        forAll(local, celli)
+        {
+            double* b = block.data() + nCmpt*std::size_t(blockCell_[celli]);
+            for (direction d = 0; d < nCmpt; ++d)
+            {
+                b[d] = component(local[celli], d);
+            }
+        }
+    }
+
+    //- The slab's field (own cell order) into this rank's cells (after rowBlock)
+    template<class Type>
+    void fromBlock(const std::vector<double>& block, UList<Type>& local) const
+    {
+        constexpr direction nCmpt = pTraits<Type>::nComponents;
+        forAll(local, celli)
+        {
+            const double* b = block.data() + nCmpt*std::size_t(blockCell_[celli]);
+            for (direction d = 0; d < nCmpt; ++d)
+            {
+                setComponent(local[celli], d) = b[d];
+            }
+        }
     }
 };
 
