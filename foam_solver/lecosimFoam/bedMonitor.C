@@ -273,13 +273,16 @@ bool Foam::functionObjects::bedMonitor::execute()
         registered<particleSummary>(mesh_, particleSummary::typeName, name());
     const FixedList<scalar, 3> wall =
         wallTimes(registered<solverClocks>(mesh_, solverClocks::typeName, name()));
+    // collective (the particles may be on every rank)
+    const auto energies = particles.kineticEnergies();
+    const label particleCount = particles.particleCount();
+    const label clampedCells = particles.clampedCells();
     if (!Pstream::master())
     {
         return true;
     }
 
     const bedMeasurements& m = *measurements_;
-    const auto energies = particles.kineticEnergies();
     std::ostringstream os;
     os.precision(10);
     os << time_.value();
@@ -291,7 +294,7 @@ bool Foam::functionObjects::bedMonitor::execute()
         << ',' << m.planeAverage(gridGasFraction_, voidageHeight_)
         << ',' << m.bedHeight(gridGasFraction_, bedSurfaceSolidsFraction_)
         << ',' << energies[0] << ',' << energies[1]
-        << ',' << particles.particleCount() << ',' << particles.clampedCells();
+        << ',' << particleCount << ',' << clampedCells;
     for (direction i = 0; i < 3; ++i)
     {
         os << ',' << (wall[i] - wallAtLastSample_[i])/n;

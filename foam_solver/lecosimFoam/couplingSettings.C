@@ -52,7 +52,8 @@ const Foam::wordList Foam::couplingSettings::keywords
     "pressureGradientForce",
     "smoothing",
     "smoothingLength",
-    "coupling"
+    "coupling",
+    "particleDecomposition"
 });
 
 
@@ -76,7 +77,8 @@ Foam::couplingSettings::couplingSettings
     ),
     particles_(false),
     liggghtsScript_(),
-    exchange_()
+    exchange_(),
+    particleDecomposition_("slabs")
 {
     exchange_.gasDensity = rhoGas.value();
     exchange_.gasViscosity = muGas.value();
@@ -149,6 +151,16 @@ Foam::couplingSettings::couplingSettings
             << "constant/couplingProperties: " << e.what() << exit(FatalIOError);
     }
 
+    particleDecomposition_ =
+        dict_.getOrDefault<word>("particleDecomposition", particleDecomposition_);
+    if (particleDecomposition_ != "slabs" && particleDecomposition_ != "master")
+    {
+        FatalIOErrorInFunction(dict_)
+            << "constant/couplingProperties: particleDecomposition " << particleDecomposition_
+            << " is not known; valid values: slabs (LIGGGHTS on every rank, in the gas's slabs"
+            << " of rows) or master (LIGGGHTS on the master alone)" << exit(FatalIOError);
+    }
+
     if (!particles_)
     {
         return;
@@ -176,7 +188,9 @@ std::string Foam::couplingSettings::describe() const
         << "  particles = " << (particles_ ? "on" : "off") << "\n";
     if (particles_)
     {
-        out << "  liggghtsScript = " << liggghtsScript_.c_str() << "\n";
+        out << "  liggghtsScript = " << liggghtsScript_.c_str() << "\n"
+            << "  particleDecomposition = " << particleDecomposition_.c_str()
+            << " (slabs | master; default slabs; used in a parallel run)\n";
     }
     out << exchange_.describe();
     return out.str();

@@ -23,6 +23,7 @@ Description
         smoothing        none;           // none | diffusion (docs/coupler.md section 5)
         smoothingLength  0;              // [m], the diffusion's kernel width L
         coupling         conservative;   // conservative | paper (docs/coupler.md section 9)
+        particleDecomposition slabs;     // slabs | master: where LIGGGHTS runs in a parallel run
 
     Every keyword but particles (and liggghtsScript with particles on) is
     optional, with the coupler's default (lecosim::coupler::ExchangeConfig,
@@ -65,6 +66,10 @@ class couplingSettings
     //- Everything the coupler's exchange takes, gas properties included
     lecosim::coupler::ExchangeConfig exchange_;
 
+    //- A parallel run's particles on every rank, in the gas's slabs (slabs), or on the
+    //  master alone (master)
+    word particleDecomposition_;
+
 public:
 
     //- The keywords of couplingProperties
@@ -84,6 +89,13 @@ public:
     const fileName& liggghtsScript() const { return liggghtsScript_; }
 
     const lecosim::coupler::ExchangeConfig& exchange() const { return exchange_; }
+
+    //- particleDecomposition: slabs (LIGGGHTS on every rank of a parallel run, its
+    //  subdomains the gas's slabs of rows, an exchange per rank) or master (LIGGGHTS and
+    //  the exchange on the master alone, the grid gathered to it; fix hardsphere/louge
+    //  is serial and needs it)
+    const word& particleDecomposition() const { return particleDecomposition_; }
+    bool particlesOnEveryRank() const { return particleDecomposition_ == "slabs"; }
 
     //- The dictionary (for FatalIOError context)
     const dictionary& dict() const { return dict_; }

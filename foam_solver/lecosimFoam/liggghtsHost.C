@@ -10,13 +10,19 @@
 #include "liggghts_session.h"
 
 
-bool Foam::liggghtsHost::runsOnRank(const label rank)
+bool Foam::liggghtsHost::runsOnRank(const label rank, const bool everyRank)
 {
-    return rank == UPstream::masterNo();
+    return everyRank || rank == UPstream::masterNo();
 }
 
 
-Foam::liggghtsHost::liggghtsHost(const Time& runTime, const fileName& script)
+Foam::liggghtsHost::liggghtsHost
+(
+    const Time& runTime,
+    const fileName& script,
+    const bool everyRank,
+    const std::vector<double>& slabCutsY
+)
 :
     runTime_(runTime),
     script_(script),
@@ -25,7 +31,7 @@ Foam::liggghtsHost::liggghtsHost(const Time& runTime, const fileName& script)
     session_(),
     dimension_(0)
 {
-    const bool here = runsOnRank(Pstream::myProcNo());
+    const bool here = runsOnRank(Pstream::myProcNo(), everyRank);
 
     // Collectively, before any rank can stop on an error
     MPI_Comm_split(MPI_COMM_WORLD, here ? 0 : MPI_UNDEFINED, Pstream::myProcNo(), &comm_);
@@ -44,6 +50,7 @@ Foam::liggghtsHost::liggghtsHost(const Time& runTime, const fileName& script)
         lecosim::LiggghtsSessionOptions options;
         options.inputScript = script;
         options.logFile = runTime.globalPath()/"log.liggghts";
+        options.slabCutsY = slabCutsY;
         const fileName restartPath = restartFile();
         const bool restart = runTime.value() > 0 && isFile(restartPath);
         options.variables = {{"restart", restart ? "1" : "0"},
@@ -119,9 +126,13 @@ void Foam::liggghtsHost::writeRestart()
 {
     // The case's <time> (a parallel run writes the gas fields to processor<N>/<time>;
     // reconstructPar adds them beside it)
+    // (LIGGGHTS' write_restart is collective over its ranks; its rank 0, the master, writes)
     if (runsHere())
     {
-        mkDir(restartFile().path());
+        if (Pstream::master())
+        {
+            mkDir(restartFile().path());
+        }
         session_->writeRestart(restartFile());
     }
 }

@@ -9,15 +9,14 @@ Description
     runs on, VTK's MPI set-up, the session (lecosim::LiggghtsSession) and the
     names of its restart files. Nothing of the gas or the exchange.
 
-    Ranks: today LIGGGHTS runs on the master alone (the hard-sphere fix is
-    serial), on a communicator split off MPI_COMM_WORLD that holds the master
-    only; the other ranks hold no session (runsHere() false). The one decision
-    is liggghtsHost::runsOnRank(); issue 18 (particles on every rank) makes it
-    true on every rank, so that the split gives LIGGGHTS the solver's whole
-    communicator, and drops the VTK set-up on the other ranks (they then run
-    LIGGGHTS' own collectives). What else that needs is the exchange's, not
-    this class's: particleCoupling then couples each rank's particles with its
-    own cells instead of gathering the grid to the master.
+    Ranks (couplingProperties particleDecomposition): with slabs, LIGGGHTS
+    runs on every rank of the solver's communicator, its subdomains the gas's
+    slabs of rows (LiggghtsSessionOptions::slabCutsY: the heights where the
+    gas's slabs meet); with master, on the master alone, on a communicator
+    split off MPI_COMM_WORLD that holds the master only (the other ranks hold
+    no session, runsHere() false; VTK's MPI is set up on every rank so that
+    LIGGGHTS' dumps do not wait for them). fix hardsphere/louge is serial and
+    refuses more than one process: it needs master in a parallel run.
 
     Serial runs: OpenFOAM does not start MPI, lecosim::MpiOwner does (and
     finalises it after LIGGGHTS is gone). Parallel runs: Pstream owns
@@ -43,6 +42,7 @@ SourceFiles
 #include <mpi.h>
 
 #include <memory>
+#include <vector>
 
 namespace lecosim
 {
@@ -76,20 +76,30 @@ class liggghtsHost
 
 public:
 
-    //- Whether LIGGGHTS runs on this rank (today: the master alone)
-    static bool runsOnRank(label rank);
+    //- Whether LIGGGHTS runs on this rank: every rank with everyRank, else the master
+    static bool runsOnRank(label rank, bool everyRank);
 
     //- Collective over MPI_COMM_WORLD: starts MPI if nobody has, splits LIGGGHTS'
-    //  communicator off, sets VTK's MPI up on every rank, and on the ranks that
-    //  run LIGGGHTS starts it on `script` (with the restart variables of the
-    //  current time)
-    liggghtsHost(const Time& runTime, const fileName& script);
+    //  communicator off (every rank with everyRank, else the master), sets VTK's MPI up
+    //  on every rank when LIGGGHTS runs on fewer, and on the ranks that run LIGGGHTS
+    //  starts it on `script` (with the restart variables of the current time), its
+    //  subdomains slabs cut at slabCutsY (one per rank but the first; empty: LIGGGHTS' own)
+    liggghtsHost
+    (
+        const Time& runTime,
+        const fileName& script,
+        bool everyRank,
+        const std::vector<double>& slabCutsY
+    );
 
     //- LIGGGHTS before its communicator, both before MPI
     ~liggghtsHost();
 
     //- Whether this rank holds a session
     bool runsHere() const { return bool(session_); }
+
+    //- LIGGGHTS' communicator (MPI_COMM_NULL where it does not run)
+    MPI_Comm comm() const { return comm_; }
 
     //- The session (only where runsHere())
     lecosim::LiggghtsSession& session() { return *session_; }

@@ -5,12 +5,14 @@
 #include "particleCoupling.H"
 #include "couplingSettings.H"
 #include "liggghtsHost.H"
+#include "mpiHaloTransport.H"
 #include "solverClocks.H"
 #include "uniformGridMap.H"
 
 #include <exception>
 
 #include "liggghts_session.h"
+#include "lecosim/coupler/block_exchange.hpp"
 #include "lecosim/coupler/exchange.hpp"
 
 
@@ -28,6 +30,8 @@ Foam::particleCoupling::particleCoupling
     host_(),
     gridMap_(),
     exchange_(),
+    blockExchange_(),
+    transport_(),
     particleStepsPerGasStep_(0)
 {
     Info<< settings.describe().c_str() << endl;
@@ -44,44 +48,109 @@ Foam::particleCoupling::particleCoupling
         return;
     }
 
-    host_.reset(new liggghtsHost(mesh.time(), settings.liggghtsScript()));
+    const bool slabs = Pstream::parRun() && settings.particlesOnEveryRank();
+    host_.reset
+    (
+        new liggghtsHost
+        (
+            mesh.time(), settings.liggghtsScript(), slabs,
+            slabs ? slabCuts() : std::vector<double>()
+        )
+    );
     checkMeshDimension();
     gridMap_.reset(new uniformGridMap(mesh, host_->dimension()));
 
-    if (host_->runsHere())
+    try
     {
-        try
+        if (slabs)
+        {
+            blockExchange_.reset
+            (
+                new lecosim::coupler::BlockExchange
+                (
+                    gridMap_->grid(), gridMap_->rowBlock(), settings.exchange()
+                )
+            );
+        }
+        else if (host_->runsHere())
         {
             exchange_.reset
             (
                 new lecosim::coupler::Exchange(gridMap_->grid(), settings.exchange())
             );
         }
-        catch (const std::exception& e)
-        {
-            FatalIOErrorInFunction(settings.dict())
-                << "the coupler refused this case: " << e.what() << exit(FatalIOError);
-        }
+    }
+    catch (const std::exception& e)
+    {
+        FatalIOErrorInFunction(settings.dict())
+            << "the coupler refused this case: " << e.what() << exit(FatalIOError);
+    }
+    if (blockExchange_)
+    {
+        transport_.reset
+        (
+            new mpiHaloTransport
+            (
+                MPI_COMM_WORLD, blockExchange_->hasNeighbour(0), blockExchange_->hasNeighbour(1)
+            )
+        );
+    }
+    if (host_->runsHere())
+    {
         checkBox();
         particleStepsPerGasStep_ = host_->particleStepsPerGasStep();
     }
 
     const auto& n = gridMap_->grid().cells();
-    Info<< "Particles: " << particleCount() << " from " << settings.liggghtsScript()
+    const label count = particleCount();
+    Info<< "Particles: " << count << " from " << settings.liggghtsScript()
         << " in dimension " << host_->dimension() << ", "
         << particleStepsPerGasStep_ << " LIGGGHTS steps per gas step; gas grid "
         << n[0] << " x " << n[1] << " x " << n[2];
-    if (Pstream::parRun())
+    if (slabs)
+    {
+        Info<< "; LIGGGHTS and the coupler on every rank, in the gas's "
+            << Pstream::nProcs() << " slabs of rows";
+    }
+    else if (Pstream::parRun())
     {
         Info<< "; LIGGGHTS and the coupler on the master, the gas on "
             << Pstream::nProcs() << " ranks";
     }
     Info<< nl << endl;
+    if (blockExchange_)
+    {
+        const auto& b = blockExchange_->block();
+        Pout<< "Particles of rows [" << b.firstRow << ", " << b.firstRow + b.rows << "): "
+            << host_->session().particleCount() << ", subdomain y in ["
+            << host_->session().subdomainLower()[1] << ", "
+            << host_->session().subdomainUpper()[1] << ") m" << endl;
+    }
+}
+
+
+std::vector<double> Foam::particleCoupling::slabCuts() const
+{
+    // The rows of the gas decomposition, from the mesh alone (LIGGGHTS, which gives the
+    // particles' dimension, starts on these cuts; the rows do not depend on the dimension)
+    uniformGridMap rows(mesh_, 0);
+    rows.rowBlock();
+    Info<< "Particles: LIGGGHTS on all " << Pstream::nProcs() << " ranks, its subdomains"
+        << " the gas's slabs of rows (couplingProperties particleDecomposition slabs);"
+        << " fix hardsphere/louge runs on one process only: with it use"
+        << " particleDecomposition master" << nl << endl;
+    return rows.rowCutsY();
 }
 
 
 Foam::particleCoupling::~particleCoupling()
 {
+    if (blockExchange_)
+    {
+        Pout<< "Halo of the coupling, last gas step: " << blockExchange_->messagesSent()
+            << " messages, " << blockExchange_->doublesSent() << " doubles sent; particles "
+            << host_->session().particleCount() << endl;
+    }
     // The exchange holds no LIGGGHTS data; LIGGGHTS (and MPI) go last
     exchange_.reset();
     host_.reset();
@@ -144,21 +213,26 @@ void Foam::particleCoupling::updateGasFraction(volScalarField& gasFraction)
 {
     if (!active()) return;
     clocks_.exchange.start();
-    if (exchange_)
+    try
     {
-        try
+        if (exchange_)
         {
             exchange_->computeGasFraction(host_->session().particles());
         }
-        catch (const std::exception& e)
+        if (blockExchange_)
         {
-            FatalErrorInFunction << e.what() << exit(FatalError);
+            blockExchange_->computeGasFraction(host_->session().particles(), *transport_);
         }
     }
+    catch (const std::exception& e)
+    {
+        FatalErrorInFunction << e.what() << exit(FatalError);
+    }
     const std::vector<double> none;  // what the other ranks pass as the master's field
-    gridMap_->scatter
+    distribute
     (
-        exchange_ ? exchange_->gasFraction() : none,
+        exchange_ ? exchange_->gasFraction()
+      : blockExchange_ ? blockExchange_->gasFraction() : none,
         gasFraction.primitiveFieldRef()
     );
     gasFraction.correctBoundaryConditions();
@@ -178,11 +252,23 @@ void Foam::particleCoupling::updateExchange
     clocks_.exchange.start();
     const lecosim::coupler::ExchangeConfig& config = settings_.exchange();
 
-    // The gas fields of every rank to the master, in grid order (3 doubles per cell)
-    gridMap_->gather(U.primitiveField(), gridVelocity_);
+    // The gas fields: of every rank to the master in grid order (master), or of this rank's
+    // slab in its own cell order (slabs); 3 doubles per cell
+    const auto collect = [this](const volVectorField& field, std::vector<double>& values)
+    {
+        if (blockExchange_)
+        {
+            gridMap_->toBlock(field.primitiveField(), values);
+        }
+        else
+        {
+            gridMap_->gather(field.primitiveField(), values);
+        }
+    };
+    collect(U, gridVelocity_);
     if (config.pressureGradientForce)
     {
-        gridMap_->gather(pressureGradient.primitiveField(), gridPressureGradient_);
+        collect(pressureGradient, gridPressureGradient_);
     }
     // div(tau), tau = mu (grad u + grad u^T - 2/3 div u I), the gas stress of eq. 22
     if (config.shearForce)
@@ -192,10 +278,10 @@ void Foam::particleCoupling::updateExchange
         (
             fvc::laplacian(muGas, U) + fvc::div(muGas*dev2(T(fvc::grad(U))))
         );
-        gridMap_->gather(stressDivergence.primitiveField(), gridStressDivergence_);
+        collect(stressDivergence, gridStressDivergence_);
     }
 
-    if (exchange_)
+    if (exchange_ || blockExchange_)
     {
         lecosim::coupler::GasFieldsView gas;
         gas.velocity = {gridVelocity_.data(), gridVelocity_.size()};
@@ -211,25 +297,38 @@ void Foam::particleCoupling::updateExchange
         }
         try
         {
-            exchange_->computeForces(host_->session().particles(), gas);
+            if (exchange_)
+            {
+                exchange_->computeForces(host_->session().particles(), gas);
+            }
+            else
+            {
+                blockExchange_->computeForces(host_->session().particles(), gas, *transport_);
+            }
         }
         catch (const std::exception& e)
         {
             FatalErrorInFunction << e.what() << exit(FatalError);
         }
-        host_->session().setGasForce(exchange_->particleForce().data());
+        host_->session().setGasForce
+        (
+            exchange_
+          ? exchange_->particleForce().data() : blockExchange_->particleForce().data()
+        );
     }
 
-    // The momentum source of eq. 22 back to every rank's cells
+    // The momentum source of eq. 22 into every rank's cells
     const std::vector<double> none;  // what the other ranks pass as the master's field
-    gridMap_->scatter
+    distribute
     (
-        exchange_ ? exchange_->implicitCoefficient() : none,
+        exchange_ ? exchange_->implicitCoefficient()
+      : blockExchange_ ? blockExchange_->implicitCoefficient() : none,
         exchangeImplicit.primitiveFieldRef()
     );
-    gridMap_->scatter
+    distribute
     (
-        exchange_ ? exchange_->explicitSource() : none,
+        exchange_ ? exchange_->explicitSource()
+      : blockExchange_ ? blockExchange_->explicitSource() : none,
         exchangeExplicit.primitiveFieldRef()
     );
     exchangeImplicit.correctBoundaryConditions();
@@ -238,22 +337,44 @@ void Foam::particleCoupling::updateExchange
 }
 
 
+template<class Type>
+void Foam::particleCoupling::distribute
+(
+    const std::vector<double>& result,
+    UList<Type>& local
+) const
+{
+    if (blockExchange_)
+    {
+        gridMap_->fromBlock(result, local);  // this rank's own cells: no message
+    }
+    else
+    {
+        gridMap_->scatter(result, local);  // from the master (serial: a reordering)
+    }
+}
+
+
 void Foam::particleCoupling::evolveParticles()
 {
-    if (!active() || !host_->runsHere()) return;
-    clocks_.particles.start();
-    const label before = particleCount();
-    host_->session().run(particleStepsPerGasStep_);
-    clocks_.particles.stop();
+    if (!active()) return;
+    const label before = particleCount();  // over all ranks: particles migrate between them
+    if (host_->runsHere())
+    {
+        clocks_.particles.start();
+        host_->session().run(particleStepsPerGasStep_);
+        clocks_.particles.stop();
+    }
+    const label after = particleCount();
 
     // No particle leaves silently: LIGGGHTS drops atoms that leave a non-periodic box face
     // unless a wall stops them (or the script says thermo_modify lost error).
-    if (particleCount() < before)
+    if (after < before)
     {
         FatalErrorInFunction
-            << before - particleCount() << " particle(s) left the LIGGGHTS box during the"
+            << before - after << " particle(s) left the LIGGGHTS box during the"
             << " particle steps ending at t = " << mesh_.time().value() << " s ("
-            << before << " -> " << particleCount() << "). Close the box with walls"
+            << before << " -> " << after << "). Close the box with walls"
             << " (fix wall/gran, or the walls of fix hardsphere/louge) where the gas"
             << " domain is closed, or make the direction periodic"
             << exit(FatalError);
@@ -272,18 +393,31 @@ void Foam::particleCoupling::write()
 
 Foam::label Foam::particleCoupling::clampedCells() const
 {
-    return exchange_ ? label(exchange_->clampedCellCount()) : 0;
+    label n =
+        exchange_ ? label(exchange_->clampedCellCount())
+      : blockExchange_ ? label(blockExchange_->clampedCellCount()) : 0;
+    if (host_)
+    {
+        reduce(n, sumOp<label>());
+    }
+    return n;
 }
 
 
 Foam::label Foam::particleCoupling::particleCount() const
 {
-    return host_ && host_->runsHere() ? label(host_->session().particleCount()) : 0;
+    label n = host_ && host_->runsHere() ? label(host_->session().particleCount()) : 0;
+    if (host_)
+    {
+        reduce(n, sumOp<label>());
+    }
+    return n;
 }
 
 
 Foam::FixedList<Foam::scalar, 2> Foam::particleCoupling::kineticEnergies() const
 {
+    // LiggghtsSession sums over its ranks (all, or the master alone)
     FixedList<scalar, 2> e(Zero);
     if (host_ && host_->runsHere())
     {

@@ -25,14 +25,22 @@ Description
     against the mesh, the gas step against LIGGGHTS' step.
 
     Parallel runs (mpirun -np N lecosimFoam -parallel, the mesh decomposed by
-    decomposePar): the gas is solved on every rank; LIGGGHTS and the coupler
-    run where liggghtsHost runs LIGGGHTS (the master). Each step the ranks send
-    their cells' gas fields to the master in the order of the whole uniform
-    grid, the master runs the exchange, and sends each rank the gas fraction
-    and the momentum source of its cells back.
+    decomposePar), couplingProperties particleDecomposition:
+      slabs (default)  LIGGGHTS on every rank, its subdomains the gas's slabs of
+                       whole rows (uniformGridMap::rowBlock; other decompositions
+                       are refused); each rank couples its own particles with its
+                       own cells (lecosim::coupler::BlockExchange), the halo rows'
+                       sums and gas fields going to the neighbouring slabs only
+                       (mpiHaloTransport, MPI point-to-point); nothing per
+                       particle leaves a rank but what LIGGGHTS migrates.
+      master           LIGGGHTS and the coupler on the master alone (fix
+                       hardsphere/louge is serial): each step the ranks send their
+                       cells' gas fields to the master in the order of the whole
+                       uniform grid, the master runs the exchange, and sends each
+                       rank the gas fraction and the momentum source of its cells.
 
     Published on the mesh registry as the particleSummary (particle count,
-    energies, clamped cells) that bedMonitor reads. Under -postProcess the
+    energies, clamped cells, over all ranks: collective) that bedMonitor reads. Under -postProcess the
     particles are not started (the summary is 0).
 
 SourceFiles
@@ -51,7 +59,7 @@ SourceFiles
 
 namespace lecosim
 {
-    namespace coupler { class Exchange; }
+    namespace coupler { class Exchange; class BlockExchange; }
 }
 
 namespace Foam
@@ -59,6 +67,7 @@ namespace Foam
 
 class couplingSettings;
 class liggghtsHost;
+class mpiHaloTransport;
 class solverClocks;
 class uniformGridMap;
 
@@ -78,14 +87,29 @@ class particleCoupling
     //- This rank's cells in the whole grid (null: particles off)
     std::unique_ptr<uniformGridMap> gridMap_;
 
-    //- The coupler's exchange, where LIGGGHTS runs
+    //- The coupler's exchange on the whole grid (serial, or particleDecomposition master:
+    //  on the master)
     std::unique_ptr<lecosim::coupler::Exchange> exchange_;
+
+    //- particleDecomposition slabs in a parallel run: the exchange on this rank's slab
+    //  and its halo messages to the neighbouring slabs
+    std::unique_ptr<lecosim::coupler::BlockExchange> blockExchange_;
+    std::unique_ptr<mpiHaloTransport> transport_;
 
     //- LIGGGHTS steps per gas step
     label particleStepsPerGasStep_;
 
-    //- The gas fields of the whole grid (where LIGGGHTS runs), 3 per cell
+    //- The gas fields of the whole grid (exchange_) or of this rank's slab
+    //  (blockExchange_), 3 per cell
     std::vector<double> gridVelocity_, gridPressureGradient_, gridStressDivergence_;
+
+    //- The slabs' cuts [m] from the gas decomposition (collective; particleDecomposition
+    //  slabs in a parallel run), and their Info line
+    std::vector<double> slabCuts() const;
+
+    //- One field of the exchange's results into this rank's cells
+    template<class Type>
+    void distribute(const std::vector<double>& result, UList<Type>& local) const;
 
     //- FatalError unless the mesh suits particles of LIGGGHTS' dimension
     void checkMeshDimension() const;
@@ -123,14 +147,14 @@ public:
     );
 
     //- Advance the particles over one gas step with the forces last set; FatalError
-    //  when a particle left the box
+    //  when a particle left the box (collective: counted over all ranks)
     void evolveParticles();
 
     //- At OpenFOAM's write times: the LIGGGHTS restart file <time>/liggghts.restart,
     //  from which a run started at that time continues
     void write();
 
-    // particleSummary
+    // particleSummary (collective: over all ranks)
 
         virtual label particleCount() const;
         virtual FixedList<scalar, 2> kineticEnergies() const;

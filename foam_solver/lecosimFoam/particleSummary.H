@@ -52,6 +52,9 @@ public:
 
     virtual ~particleSummary() = default;
 
+    // Each is collective (over all ranks, the particles being on every rank or on the
+    // master): call it on every rank
+
     //- Particles in LIGGGHTS
     virtual label particleCount() const = 0;
 

@@ -14,6 +14,10 @@
     const double otherCpu =
         loopClock.cpu() - gasClock.cpu() - exchangeClock.cpu() - particleClock.cpu();
     const double peakMemory = lecosim::coupler::peakResidentMemoryMB();
+    // every rank's (one number per rank to the master)
+    List<scalar> rankMemory(Pstream::nProcs(), scalar(0));
+    rankMemory[Pstream::myProcNo()] = peakMemory;
+    Pstream::gatherList(rankMemory);
     const double perSimulatedSecond = simulated > 0 ? loopClock.wall()/simulated : 0;
 
     auto format = [](const char* pattern, double a, double b = 0)
@@ -39,7 +43,14 @@
     Info<< "  wall time per simulated second: "
         << format("%.2f s (cpu %.2f s)", perSimulatedSecond,
                   simulated > 0 ? loopClock.cpu()/simulated : 0).c_str() << nl
-        << "  peak memory (resident): " << format("%.1f MB", peakMemory).c_str() << nl << endl;
+        << "  peak memory (resident): " << format("%.1f MB", peakMemory).c_str() << nl;
+    if (Pstream::parRun())
+    {
+        Info<< "  peak memory (resident) per rank:";
+        for (const scalar m : rankMemory) Info<< format(" %.1f", m).c_str();
+        Info<< " MB" << nl;
+    }
+    Info<< endl;
 
     // The master's figures, to the case (not processor0) in a parallel run; the other
     // ranks write to /dev/null
@@ -66,6 +77,9 @@
     entry("exchange_cpu_ms", 1e3*exchangeClock.cpu()/steps);
     entry("particles_cpu_ms", 1e3*particleClock.cpu()/steps);
     entry("other_cpu_ms", 1e3*otherCpu/steps);
+    json << "  \"peak_memory_mb_per_rank\": [";
+    forAll(rankMemory, i) json << (i ? ", " : "") << rankMemory[i];
+    json << "],\n";
     entry("peak_memory_mb", peakMemory, true);
     json << "}\n";
 }

@@ -123,6 +123,10 @@ def coupling_entries(s):
         out.append("smoothingLength  %s;   // [m] --smoothing-length" % fd.number(s.smoothing_length))
     if s.coupling is not None:
         out.append("coupling         %s;   // --coupling" % s.coupling)
+    if s.collisions == "hardsphere":
+        # fix hardsphere/louge is serial: with --np > 1 LIGGGHTS runs on the master alone (the
+        # solver's default, slabs, runs it on every rank in the gas's slabs of rows)
+        out.append("particleDecomposition master;   // --collisions hardsphere (serial) with any --np")
     return out
 
 
@@ -153,7 +157,7 @@ def write_case(s):
     extra = coupling_entries(s)
     if extra:
         with open(os.path.join(case, "constant", "couplingProperties"), "a") as f:
-            f.write("\n// The coupler's smoothing and coupling models (options of cases/wachem2001/run)\n" + "\n".join(extra) + "\n")
+            f.write("\n// The coupler's smoothing and coupling models, where the particles run (options of cases/wachem2001/run)\n" + "\n".join(extra) + "\n")
     set_solver_controls(case, s, s.momentum_predictor or "off")
     liggghts_script.write_run_scripts(case, s)
     bed = os.path.join(case, "bed.data")

@@ -42,6 +42,9 @@ CASES = [
      r"smoothingLength 0.003 is given but smoothing is none"),
     ("unknown coupling", [("constant/couplingProperties", "dragLaw          WenYu;", "dragLaw          WenYu;\ncoupling exact;")],
      r"coupling.*exact.*conservative, paper"),
+    ("unknown particleDecomposition", [("constant/couplingProperties", "dragLaw          WenYu;",
+     "dragLaw          WenYu;\nparticleDecomposition columns;")],
+     r"particleDecomposition columns is not known; valid values: slabs .* or master"),
     ("no particles keyword", [("constant/couplingProperties", "particles        on;", "")],
      r"couplingProperties: keyword particles is missing; valid values: on"),
     # unknown keywords of our dictionaries: named, with the closest valid one and the whole list

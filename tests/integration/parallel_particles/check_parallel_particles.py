@@ -1,0 +1,265 @@
+#!/usr/bin/env python3
+"""Particles on every rank (issue 18 items 1, 2, 4): the paper's settled bed (3110 particles, LIGGGHTS'
+Hertz, strategy A, area weighting, U = 0.9 m/s) coupled on one rank and on two, LIGGGHTS on both
+ranks in the gas's slabs of rows (couplingProperties particleDecomposition slabs, the default), each
+rank's BlockExchange on its own particles and cells with halo messages to the other rank only.
+
+The case is the run script's (cases/wachem2001/run --np 2 --collisions hertz, which also runs it once
+on two ranks: the case script's own parallel path). Copies of it are then run here on one rank and on
+two, decomposed by hand (decomposePar method manual) at row CUT_ROW of the 50, inside the bed, so that
+particles sit on both sides of the cut and the halo carries their solids and reactions. Checks:
+
+* both ranks hold particles (the log's per-rank line), and the cut is not LIGGGHTS' uniform split;
+* exact: every bed.csv row counts all 3110 particles on both runs; the last particle dump (LIGGGHTS'
+  own dump, gathered over the ranks, sorted by ID) holds each ID 1..3110 once: none lost, none
+  duplicated across migration; the gas fraction's solids volume sum((1 - eps_g) V) over the
+  reconstructed field equals the serial one to REL_SUM (the same particles; measured equal to the
+  last digit), and no particle lies on different sides of the cut in the two runs;
+* one rank and two give the same gas and particles over STEPS gas steps, to round-off: the pressure
+  is solved exactly on one rank (sparseCholesky) and by PCG to a residual of 1e-13 on two (set here;
+  the case's 1e-6 would differ by the tolerance, not by round-off), so the gas fields may differ by
+  the solver's 1e-13 times the matrix's conditioning (measured 2.7e-12 in p, 5e-13 in U and phi);
+  LIGGGHTS on two ranks computes each contact that straddles the cut on both ranks (newton off) and
+  the coupler's per-cell sums take their terms in another order, each a round-off of 1e-16 relative
+  that the bed's contacts carry from step to step (measured after 20 gas steps: positions 2.8e-17 m,
+  velocities 4.2e-13 of the largest speed, eps_g 1.8e-15). Allowed: REL_FIELDS for the gas fields,
+  ABS_POSITION and REL_VELOCITY for the particles, a hundred times and more above what was measured
+  and far below what a coupling error gives: with the halo messages received as zeros the same
+  comparison gives eps_g 8e-2, U 9e-2, positions 1.5e-5 m, velocities 0.14 (tried);
+* a gas decomposition the coupling cannot follow (columns: simple n (2 1 1)) is refused with a
+  message naming the decomposition that would work;
+* fix hardsphere/louge (serial): the run script's --np 2 run puts LIGGGHTS on the master
+  (particleDecomposition master); with slabs the fix refuses two processes (log.liggghts) and the
+  solver's log names particleDecomposition master.
+The peak resident memory per rank is printed (the solver's performance summary).
+
+usage: check_parallel_particles.py RUN_SCRIPT WORKDIR
+"""
+import os
+import re
+import shutil
+import subprocess
+import sys
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, "..", "pylib"))
+import foamcase  # noqa: E402
+
+PARTICLES = 3110
+NX, NY = 9, 50          # the run script's default grid
+CUT_ROW = 8             # rows [0, 8) on rank 0 (y < 0.0798 m), the settled bed is 0.105 m high
+DT = 1e-4
+STEPS = 20
+T = STEPS * DT
+REL_FIELDS = 1e-10      # gas fields and bed.csv columns, relative to the field's largest value
+ABS_POSITION = 1e-12     # m (1e-9 d_p)
+REL_VELOCITY = 1e-10     # of the largest particle speed
+REL_SUM = 1e-13          # the solids volume over all cells
+
+
+def run(args, cwd=None, expect_ok=True, log=None):
+    p = subprocess.run(args, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True,
+                       env=foamcase.openfoam_env())
+    if log:
+        with open(os.path.join(cwd, log), "w") as f:
+            f.write(p.stdout)
+    if expect_ok and p.returncode != 0:
+        print(p.stdout[-3000:])
+        raise SystemExit("FAILED: %s exited with %d" % (" ".join(args), p.returncode))
+    return p
+
+
+def mpi_environment():
+    """As scripts/lib.sh mpi_env: mpirun as root (CI), local transports only."""
+    if os.geteuid() == 0:
+        os.environ["OMPI_ALLOW_RUN_AS_ROOT"] = "1"
+        os.environ["OMPI_ALLOW_RUN_AS_ROOT_CONFIRM"] = "1"
+    os.environ.setdefault("OMPI_MCA_btl", "self,vader,tcp")
+    os.environ.setdefault("OMPI_MCA_btl_vader_single_copy_mechanism", "none")
+    os.environ.setdefault("OMPI_MCA_rmaps_base_oversubscribe", "1")
+    os.environ.setdefault("OMPI_MCA_hwloc_base_binding_policy", "none")
+
+
+def header(cls, obj):
+    return "FoamFile { version 2.0; format ascii; class %s; object %s; }\n" % (cls, obj)
+
+
+def fresh_copy(base, case):
+    """The run script's case without its results."""
+    shutil.rmtree(case, ignore_errors=True)
+    os.makedirs(case)
+    for name in ["0", "constant", "system", "bed.data", "in.liggghts"] + \
+            [f for f in os.listdir(base) if f.startswith("in.collisions.")]:
+        src = os.path.join(base, name)
+        (shutil.copytree if os.path.isdir(src) else shutil.copy)(src, os.path.join(case, name))
+    os.makedirs(os.path.join(case, "post"))
+    shutil.rmtree(os.path.join(case, "constant", "polyMesh"), ignore_errors=True)
+    with open(os.path.join(case, "in.liggghts"), "a") as f:  # the particles, text, sorted by ID
+        f.write("\ndump ptest all custom %d atoms_*.txt id x y z vx vy vz\ndump_modify ptest sort id format "
+                "\"%%d %%.17g %%.17g %%.17g %%.17g %%.17g %%.17g\"\n" % (STEPS * 10))
+
+
+def set_solver(case, solver):
+    path = os.path.join(case, "system", "fvSolution")
+    text = open(path).read()
+    text = re.sub(r"solver\s+PCG;", "solver %s;" % solver, text, count=1)
+    text = re.sub(r"tolerance\s+1e-6;", "tolerance 1e-13;", text, count=1)
+    text = re.sub(r"relTol\s+0\.01;", "relTol 0;", text, count=1)
+    open(path, "w").write(text)
+
+
+def decompose(case, method):
+    with open(os.path.join(case, "system", "decomposeParDict"), "w") as f:
+        f.write(header("dictionary", "decomposeParDict") + "numberOfSubdomains 2;\n" + method)
+    run(["decomposePar", "-force"], cwd=case, log="log.decomposePar")
+
+
+def solve(case, ranks, expect_ok=True):
+    solver = os.path.join(os.environ["LECOSIM_BUILD"], "bin", "lecosimFoam")
+    cmd = ["mpirun", "-np", str(ranks), solver] + (["-parallel"] if ranks > 1 else [])
+    return run(cmd, cwd=case, expect_ok=expect_ok, log="log.lecosimFoam")
+
+
+def atoms(case):
+    files = sorted((int(re.findall(r"\d+", f)[0]), f) for f in os.listdir(case) if re.match(r"atoms_\d+\.txt$", f))
+    rows = open(os.path.join(case, files[-1][1])).read().split("ITEM: ATOMS")[1].strip().splitlines()[1:]
+    return np.array([r.split() for r in rows], float)
+
+
+def relative(a, b):
+    return float(np.max(np.abs(a - b)) / max(np.max(np.abs(a)), np.max(np.abs(b)), 1e-300))
+
+
+def main():
+    run_script, work = sys.argv[1:3]
+    shutil.rmtree(work, ignore_errors=True)
+    os.makedirs(work)
+    mpi_environment()
+    failures = []
+
+    base = os.path.join(work, "run-np2")
+    p = run([run_script, "--collisions", "hertz", "--np", "2", "--time", repr(T), "--write-interval", repr(T),
+             "--out", base, "--no-post"], expect_ok=False)
+    log = open(os.path.join(base, "log.lecosimFoam")).read() if os.path.exists(os.path.join(base, "log.lecosimFoam")) else ""
+    ok = p.returncode == 0 and "LIGGGHTS and the coupler on every rank, in the gas's 2 slabs of rows" in log
+    print("%-4s cases/wachem2001/run --np 2 --collisions hertz: particles on both ranks" % ("ok" if ok else "FAIL"))
+    if not ok:
+        print(p.stdout[-2000:])
+        return foamcase.finish(["the run script's --np 2 Hertz run did not couple on every rank"], "")
+
+    serial, parallel = os.path.join(work, "np1"), os.path.join(work, "np2")
+    for case in (serial, parallel):
+        fresh_copy(base, case)
+        run(["blockMesh"], cwd=case, log="log.blockMesh")
+    set_solver(serial, "sparseCholesky")
+    set_solver(parallel, "PCG")
+    owner = ["%d" % (0 if j < CUT_ROW else 1) for j in range(NY) for i in range(NX)]
+    with open(os.path.join(parallel, "constant", "cellDecomposition"), "w") as f:
+        f.write(header("labelList", "cellDecomposition") + "%d\n(\n%s\n)\n" % (len(owner), "\n".join(owner)))
+    decompose(parallel, 'method manual;\nmanualCoeffs { dataFile "cellDecomposition"; }\n')
+    solve(serial, 1)
+    solve(parallel, 2)
+    run(["reconstructPar"], cwd=parallel, log="log.reconstructPar")
+
+    plog = open(os.path.join(parallel, "log.lecosimFoam")).read()
+    held = {int(r): int(n) for r, n in re.findall(r"\[(\d)\] Particles of rows \[\d+, \d+\): (\d+),", plog)}
+    print("particles per rank at the start: %s (cut at row %d, y = %.4f m)" % (held, CUT_ROW, CUT_ROW * 0.0898 / NX))
+    if sorted(held) != [0, 1] or min(held.values()) == 0 or sum(held.values()) != PARTICLES:
+        failures.append("the particles are not on both ranks: %s" % held)
+    memory = re.findall(r"peak memory \(resident\) per rank: ([0-9. ]+) MB", plog)
+    smemory = re.findall(r"peak memory \(resident\): ([0-9.]+) MB", open(os.path.join(serial, "log.lecosimFoam")).read())
+    print("peak resident memory: one rank %s MB; two ranks, per rank %s MB" % (smemory[-1] if smemory else "?",
+                                                                               memory[-1] if memory else "?"))
+
+    # Exact: counts, IDs, particle volume
+    beds = [np.genfromtxt(os.path.join(c, "postProcessing", "lecosim", "bed.csv"), delimiter=",", names=True)
+            for c in (serial, parallel)]
+    for c, b in zip(("np1", "np2"), beds):
+        if b.size < 1 or not np.all(b["particles"] == PARTICLES):
+            failures.append("%s: bed.csv particle counts %s" % (c, sorted(set(np.atleast_1d(b["particles"])))))
+    a, b = atoms(serial), atoms(parallel)
+    for c, x in (("np1", a), ("np2", b)):
+        if x.shape[0] != PARTICLES or not np.array_equal(x[:, 0], np.arange(1, PARTICLES + 1)):
+            failures.append("%s: the last dump does not hold each ID 1..%d once (%d rows)" % (c, PARTICLES, x.shape[0]))
+    t = foamcase.latest_time(serial)
+    if t != foamcase.latest_time(parallel) or abs(float(t) - T) > 1e-12:
+        failures.append("latest times %s and %s, not %g" % (t, foamcase.latest_time(parallel), T))
+    dx = 0.0898 / NX
+    depth = foamcase.read_dict_scalar(os.path.join(serial, "system", "blockMeshDict"), "depth")
+    solids = [np.sum(1 - foamcase.read_internal_field(os.path.join(c, t, "gasFraction"))) * dx * dx * depth
+              for c in (serial, parallel)]
+    d_solids = abs(solids[0] - solids[1]) / solids[0]
+    print("solids volume sum((1 - eps_g) V): np1 %.15e, np2 %.15e m3, relative difference %.1e (allowed %.0e)"
+          % (solids[0], solids[1], d_solids, REL_SUM))
+    if not d_solids <= REL_SUM:
+        failures.append("the solids volume over the ranks differs from the serial one by %.1e" % d_solids)
+
+    # Gas and particles to round-off
+    if a.shape == b.shape:
+        dpos = float(np.max(np.abs(a[:, 1:4] - b[:, 1:4])))
+        dvel = relative(a[:, 4:7], b[:, 4:7])
+        crossed = int(np.sum((a[:, 2] < CUT_ROW * dx) != (b[:, 2] < CUT_ROW * dx)))
+        print("particles after %d gas steps: positions differ by up to %.2e m (allowed %.0e), velocities %.2e "
+              "relative (allowed %.0e)" % (STEPS, dpos, ABS_POSITION, dvel, REL_VELOCITY))
+        if crossed:
+            failures.append("%d particles on different sides of the cut in the two runs" % crossed)
+        if not dpos <= ABS_POSITION:
+            failures.append("particle positions differ by %.2e m" % dpos)
+        if not dvel <= REL_VELOCITY:
+            failures.append("particle velocities differ by %.2e relative" % dvel)
+    for name in ("U", "p", "gasFraction", "phi"):
+        fa, fb = (foamcase.read_internal_field(os.path.join(c, t, name)) for c in (serial, parallel))
+        d = relative(fa - (fa.mean() if name == "p" else 0), fb - (fa.mean() if name == "p" else 0))
+        print("%-16s np1 vs np2 at t = %s s: %.2e (allowed %.0e)" % (name, t, d, REL_FIELDS))
+        if not d <= REL_FIELDS:
+            failures.append("%s differs by %.2e between one rank and two" % (name, d))
+    for col in ("pressureDrop", "kineticEnergy", "bedHeight", "gasFraction_45mm"):
+        d = relative(beds[0][col], beds[1][col])
+        print("%-16s np1 vs np2 (bed.csv): %.2e (allowed %.0e)" % (col, d, REL_FIELDS))
+        if not d <= REL_FIELDS:
+            failures.append("bed.csv %s differs by %.2e" % (col, d))
+
+    # A decomposition the coupling cannot follow
+    columns = os.path.join(work, "columns")
+    fresh_copy(base, columns)
+    run(["blockMesh"], cwd=columns, log="log.blockMesh")
+    set_solver(columns, "PCG")
+    decompose(columns, "method simple;\nsimpleCoeffs { n (2 1 1); delta 0.001; }\n")
+    p = solve(columns, 2, expect_ok=False)
+    wanted = "particleDecomposition slabs needs the gas decomposed into slabs of whole rows"
+    ok = p.returncode != 0 and wanted in p.stdout and "n (1 2 1)" in p.stdout
+    print("%-4s columns (simple n (2 1 1)) refused: %s" % ("ok" if ok else "FAIL", wanted))
+    if not ok:
+        failures.append("the decomposition into columns was not refused with '%s ... n (1 2 1)'" % wanted)
+
+    # fix hardsphere/louge is serial: the run script runs it on the master (particleDecomposition
+    # master); with slabs on two ranks the fix refuses, and the solver's log says what to set
+    hard = os.path.join(work, "hardsphere-np2")
+    p = run([run_script, "--collisions", "hardsphere", "--np", "2", "--time", repr(2 * DT), "--write-interval",
+             repr(2 * DT), "--out", hard, "--no-post"], expect_ok=False)
+    log = open(os.path.join(hard, "log.lecosimFoam")).read() if os.path.exists(os.path.join(hard, "log.lecosimFoam")) else ""
+    ok = p.returncode == 0 and "LIGGGHTS and the coupler on the master, the gas on 2 ranks" in log
+    print("%-4s cases/wachem2001/run --np 2 --collisions hardsphere: particleDecomposition master" % ("ok" if ok else "FAIL"))
+    if not ok:
+        failures.append("the run script's hard-sphere run on two ranks did not run LIGGGHTS on the master")
+    slabs = os.path.join(work, "hardsphere-slabs")
+    fresh_copy(hard, slabs)
+    path = os.path.join(slabs, "constant", "couplingProperties")
+    text = open(path).read()
+    open(path, "w").write(re.sub(r"\n\s*particleDecomposition\s+master;[^\n]*", "\n", text))
+    run(["blockMesh"], cwd=slabs, log="log.blockMesh")
+    decompose(slabs, "method simple;\nsimpleCoeffs { n (1 2 1); delta 0.001; }\n")
+    p = solve(slabs, 2, expect_ok=False)
+    fix = "Fix hardsphere/louge runs on one MPI process only (this run has 2)"
+    liggghts = open(os.path.join(slabs, "log.liggghts")).read() if os.path.exists(os.path.join(slabs, "log.liggghts")) else ""
+    ok = p.returncode != 0 and fix in liggghts and "with it use particleDecomposition master" in p.stdout
+    print("%-4s hard spheres with particleDecomposition slabs on two ranks refused: %s" % ("ok" if ok else "FAIL", fix))
+    if not ok:
+        failures.append("hard spheres on two ranks were not refused with '%s' (log.liggghts) and the solver's hint" % fix)
+    return foamcase.finish(failures, "one rank and two ranks with the particles on both agree; no particle lost")
+
+
+if __name__ == "__main__":
+    sys.exit(main())
