@@ -9,6 +9,7 @@ target_link_libraries(lecosimFoam_sparseCholesky PUBLIC OpenFOAM::finiteVolume E
 openfoam_add_application(lecosimFoam
   SOURCES lecosimFoam.C
           dictionaryKeys.C couplingSettings.C liggghtsHost.C uniformGridMap.C mpiHaloTransport.C
+          distributedExchange.C
           particleCoupling.C particleSummary.C solverClocks.C
           bedMonitor.C bedMeasurements.C
           $<TARGET_OBJECTS:lecosimFoam_sparseCholesky>

@@ -4,16 +4,14 @@
 
 #include "particleCoupling.H"
 #include "couplingSettings.H"
+#include "distributedExchange.H"
 #include "liggghtsHost.H"
-#include "mpiHaloTransport.H"
 #include "solverClocks.H"
 #include "uniformGridMap.H"
 
 #include <exception>
 
 #include "liggghts_session.h"
-#include "lecosim/coupler/block_exchange.hpp"
-#include "lecosim/coupler/exchange.hpp"
 
 
 Foam::particleCoupling::particleCoupling
@@ -28,11 +26,9 @@ Foam::particleCoupling::particleCoupling
     settings_(settings),
     clocks_(clocks),
     host_(),
-    gridMap_(),
     exchange_(),
-    blockExchange_(),
-    transport_(),
-    particleStepsPerGasStep_(0)
+    particleStepsPerGasStep_(0),
+    particlesView_()
 {
     Info<< settings.describe().c_str() << endl;
     if (!settings.particles())
@@ -58,50 +54,21 @@ Foam::particleCoupling::particleCoupling
         )
     );
     checkMeshDimension();
-    gridMap_.reset(new uniformGridMap(mesh, host_->dimension()));
-
-    try
-    {
-        if (slabs)
-        {
-            blockExchange_.reset
-            (
-                new lecosim::coupler::BlockExchange
-                (
-                    gridMap_->grid(), gridMap_->rowBlock(), settings.exchange()
-                )
-            );
-        }
-        else if (host_->runsHere())
-        {
-            exchange_.reset
-            (
-                new lecosim::coupler::Exchange(gridMap_->grid(), settings.exchange())
-            );
-        }
-    }
-    catch (const std::exception& e)
-    {
-        FatalIOErrorInFunction(settings.dict())
-            << "the coupler refused this case: " << e.what() << exit(FatalIOError);
-    }
-    if (blockExchange_)
-    {
-        transport_.reset
+    exchange_.reset
+    (
+        new distributedExchange
         (
-            new mpiHaloTransport
-            (
-                MPI_COMM_WORLD, blockExchange_->hasNeighbour(0), blockExchange_->hasNeighbour(1)
-            )
-        );
-    }
+            mesh, host_->dimension(), settings.exchange(), slabs, host_->runsHere(),
+            settings.dict()
+        )
+    );
     if (host_->runsHere())
     {
         checkBox();
         particleStepsPerGasStep_ = host_->particleStepsPerGasStep();
     }
 
-    const auto& n = gridMap_->grid().cells();
+    const auto& n = exchange_->gridMap().grid().cells();
     const label count = particleCount();
     Info<< "Particles: " << count << " from " << settings.liggghtsScript()
         << " in dimension " << host_->dimension() << ", "
@@ -118,9 +85,9 @@ Foam::particleCoupling::particleCoupling
             << Pstream::nProcs() << " ranks";
     }
     Info<< nl << endl;
-    if (blockExchange_)
+    if (slabs)
     {
-        const auto& b = blockExchange_->block();
+        const auto& b = exchange_->gridMap().block();
         Pout<< "Particles of rows [" << b.firstRow << ", " << b.firstRow + b.rows << "): "
             << host_->session().particleCount() << ", subdomain y in ["
             << host_->session().subdomainLower()[1] << ", "
@@ -145,11 +112,9 @@ std::vector<double> Foam::particleCoupling::slabCuts() const
 
 Foam::particleCoupling::~particleCoupling()
 {
-    if (blockExchange_)
+    if (exchange_)
     {
-        Pout<< "Halo of the coupling, last gas step: " << blockExchange_->messagesSent()
-            << " messages, " << blockExchange_->doublesSent() << " doubles sent; particles "
-            << host_->session().particleCount() << endl;
+        exchange_->printHalo(Pout);
     }
     // The exchange holds no LIGGGHTS data; LIGGGHTS (and MPI) go last
     exchange_.reset();
@@ -196,7 +161,7 @@ void Foam::particleCoupling::checkBox() const
     const auto hi = host_->session().boxUpper();
     try
     {
-        gridMap_->grid().checkDomain({lo[0], lo[1], lo[2]}, {hi[0], hi[1], hi[2]});
+        exchange_->gridMap().grid().checkDomain({lo[0], lo[1], lo[2]}, {hi[0], hi[1], hi[2]});
     }
     catch (const std::exception& e)
     {
@@ -209,32 +174,22 @@ void Foam::particleCoupling::checkBox() const
 }
 
 
+const lecosim::coupler::ParticlesView* Foam::particleCoupling::particles()
+{
+    if (!host_->runsHere())
+    {
+        return nullptr;
+    }
+    particlesView_ = host_->session().particles();
+    return &particlesView_;
+}
+
+
 void Foam::particleCoupling::updateGasFraction(volScalarField& gasFraction)
 {
     if (!active()) return;
     clocks_.exchange.start();
-    try
-    {
-        if (exchange_)
-        {
-            exchange_->computeGasFraction(host_->session().particles());
-        }
-        if (blockExchange_)
-        {
-            blockExchange_->computeGasFraction(host_->session().particles(), *transport_);
-        }
-    }
-    catch (const std::exception& e)
-    {
-        FatalErrorInFunction << e.what() << exit(FatalError);
-    }
-    const std::vector<double> none;  // what the other ranks pass as the master's field
-    distribute
-    (
-        exchange_ ? exchange_->gasFraction()
-      : blockExchange_ ? blockExchange_->gasFraction() : none,
-        gasFraction.primitiveFieldRef()
-    );
+    exchange_->computeGasFraction(particles(), gasFraction.primitiveFieldRef());
     gasFraction.correctBoundaryConditions();
     clocks_.exchange.stop();
 }
@@ -252,106 +207,29 @@ void Foam::particleCoupling::updateExchange
     clocks_.exchange.start();
     const lecosim::coupler::ExchangeConfig& config = settings_.exchange();
 
-    // The gas fields: of every rank to the master in grid order (master), or of this rank's
-    // slab in its own cell order (slabs); 3 doubles per cell
-    const auto collect = [this](const volVectorField& field, std::vector<double>& values)
-    {
-        if (blockExchange_)
-        {
-            gridMap_->toBlock(field.primitiveField(), values);
-        }
-        else
-        {
-            gridMap_->gather(field.primitiveField(), values);
-        }
-    };
-    collect(U, gridVelocity_);
-    if (config.pressureGradientForce)
-    {
-        collect(pressureGradient, gridPressureGradient_);
-    }
     // div(tau), tau = mu (grad u + grad u^T - 2/3 div u I), the gas stress of eq. 22
+    tmp<volVectorField> stressDivergence;
     if (config.shearForce)
     {
         const dimensionedScalar muGas("muGas", dimDynamicViscosity, config.gasViscosity);
-        const volVectorField stressDivergence
-        (
-            fvc::laplacian(muGas, U) + fvc::div(muGas*dev2(T(fvc::grad(U))))
-        );
-        collect(stressDivergence, gridStressDivergence_);
+        stressDivergence = fvc::laplacian(muGas, U) + fvc::div(muGas*dev2(T(fvc::grad(U))));
     }
-
-    if (exchange_ || blockExchange_)
-    {
-        lecosim::coupler::GasFieldsView gas;
-        gas.velocity = {gridVelocity_.data(), gridVelocity_.size()};
-        if (config.pressureGradientForce)
-        {
-            gas.pressureGradient =
-                {gridPressureGradient_.data(), gridPressureGradient_.size()};
-        }
-        if (config.shearForce)
-        {
-            gas.stressDivergence =
-                {gridStressDivergence_.data(), gridStressDivergence_.size()};
-        }
-        try
-        {
-            if (exchange_)
-            {
-                exchange_->computeForces(host_->session().particles(), gas);
-            }
-            else
-            {
-                blockExchange_->computeForces(host_->session().particles(), gas, *transport_);
-            }
-        }
-        catch (const std::exception& e)
-        {
-            FatalErrorInFunction << e.what() << exit(FatalError);
-        }
-        host_->session().setGasForce
-        (
-            exchange_
-          ? exchange_->particleForce().data() : blockExchange_->particleForce().data()
-        );
-    }
-
-    // The momentum source of eq. 22 into every rank's cells
-    const std::vector<double> none;  // what the other ranks pass as the master's field
-    distribute
+    const double* force = exchange_->computeForces
     (
-        exchange_ ? exchange_->implicitCoefficient()
-      : blockExchange_ ? blockExchange_->implicitCoefficient() : none,
-        exchangeImplicit.primitiveFieldRef()
-    );
-    distribute
-    (
-        exchange_ ? exchange_->explicitSource()
-      : blockExchange_ ? blockExchange_->explicitSource() : none,
+        particles(),
+        U.primitiveField(),
+        config.pressureGradientForce ? &pressureGradient.primitiveField() : nullptr,
+        config.shearForce ? &stressDivergence().primitiveField() : nullptr,
+        exchangeImplicit.primitiveFieldRef(),
         exchangeExplicit.primitiveFieldRef()
     );
+    if (force)
+    {
+        host_->session().setGasForce(force);
+    }
     exchangeImplicit.correctBoundaryConditions();
     exchangeExplicit.correctBoundaryConditions();
     clocks_.exchange.stop();
-}
-
-
-template<class Type>
-void Foam::particleCoupling::distribute
-(
-    const std::vector<double>& result,
-    UList<Type>& local
-) const
-{
-    if (blockExchange_)
-    {
-        gridMap_->fromBlock(result, local);  // this rank's own cells: no message
-    }
-    else
-    {
-        gridMap_->scatter(result, local);  // from the master (serial: a reordering)
-    }
 }
 
 
@@ -393,9 +271,7 @@ void Foam::particleCoupling::write()
 
 Foam::label Foam::particleCoupling::clampedCells() const
 {
-    label n =
-        exchange_ ? label(exchange_->clampedCellCount())
-      : blockExchange_ ? label(blockExchange_->clampedCellCount()) : 0;
+    label n = exchange_ ? exchange_->clampedCells() : 0;
     if (host_)
     {
         reduce(n, sumOp<label>());

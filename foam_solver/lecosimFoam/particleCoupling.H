@@ -16,7 +16,9 @@ Description
     Its parts, one job each:
       couplingSettings   constant/couplingProperties, validated
       liggghtsHost       MPI, LIGGGHTS' communicator and session, restart files
-      uniformGridMap     this rank's cells in the whole grid, gather/scatter
+      distributedExchange  the coupler's exchange where the particles are, its
+                         fields to and from this rank's cells (uniformGridMap,
+                         mpiHaloTransport)
       solverClocks       where the exchange and particle time goes
 
     Start-up checks: the particles' dimension (LIGGGHTS' `dimension`) against
@@ -57,19 +59,15 @@ SourceFiles
 #include <memory>
 #include <vector>
 
-namespace lecosim
-{
-    namespace coupler { class Exchange; class BlockExchange; }
-}
+#include "lecosim/coupler/exchange.hpp"
 
 namespace Foam
 {
 
 class couplingSettings;
+class distributedExchange;
 class liggghtsHost;
-class mpiHaloTransport;
 class solverClocks;
-class uniformGridMap;
 
 class particleCoupling
 :
@@ -84,32 +82,19 @@ class particleCoupling
     //- LIGGGHTS (null: particles off)
     std::unique_ptr<liggghtsHost> host_;
 
-    //- This rank's cells in the whole grid (null: particles off)
-    std::unique_ptr<uniformGridMap> gridMap_;
-
-    //- The coupler's exchange on the whole grid (serial, or particleDecomposition master:
-    //  on the master)
-    std::unique_ptr<lecosim::coupler::Exchange> exchange_;
-
-    //- particleDecomposition slabs in a parallel run: the exchange on this rank's slab
-    //  and its halo messages to the neighbouring slabs
-    std::unique_ptr<lecosim::coupler::BlockExchange> blockExchange_;
-    std::unique_ptr<mpiHaloTransport> transport_;
+    //- The exchange and its fields to and from this rank's cells (null: particles off)
+    std::unique_ptr<distributedExchange> exchange_;
 
     //- LIGGGHTS steps per gas step
     label particleStepsPerGasStep_;
-
-    //- The gas fields of the whole grid (exchange_) or of this rank's slab
-    //  (blockExchange_), 3 per cell
-    std::vector<double> gridVelocity_, gridPressureGradient_, gridStressDivergence_;
 
     //- The slabs' cuts [m] from the gas decomposition (collective; particleDecomposition
     //  slabs in a parallel run), and their Info line
     std::vector<double> slabCuts() const;
 
-    //- One field of the exchange's results into this rank's cells
-    template<class Type>
-    void distribute(const std::vector<double>& result, UList<Type>& local) const;
+    //- The local particles, null where LIGGGHTS does not run
+    const lecosim::coupler::ParticlesView* particles();
+    lecosim::coupler::ParticlesView particlesView_;
 
     //- FatalError unless the mesh suits particles of LIGGGHTS' dimension
     void checkMeshDimension() const;

@@ -253,7 +253,7 @@ def main():
     decompose(slabs, "method simple;\nsimpleCoeffs { n (1 2 1); delta 0.001; }\n")
     p = solve(slabs, 2, expect_ok=False)
     fix = "Fix hardsphere/louge runs on one MPI process only (this run has 2)"
-    liggghts = open(os.path.join(slabs, "log.liggghts")).read() if os.path.exists(os.path.join(slabs, "log.liggghts")) else ""
+    liggghts = open(os.path.join(slabs, "log.liggghts"), errors="replace").read() if os.path.exists(os.path.join(slabs, "log.liggghts")) else ""
     ok = p.returncode != 0 and fix in liggghts and "with it use particleDecomposition master" in p.stdout
     print("%-4s hard spheres with particleDecomposition slabs on two ranks refused: %s" % ("ok" if ok else "FAIL", fix))
     if not ok:
