@@ -52,7 +52,7 @@ SETTLED_3110 = os.path.join(ROOT, "cases", "wachem2001", "beds", "settled-N3110-
 # checks that read them need them at the particle dumps, every 0.02 s).
 LOOSE = ["--particles", "600", "--bed", "loose", "--time", "0.1", "--write-interval", "0.01"]
 CASES = {
-    # below minimum fluidization (docs/architecture.md: U_mf of strategy A is about 0.2 m/s), the
+    # below minimum fluidization (docs/validation/umf.md: U_mf of strategy A is above 0.3 m/s), the
     # settled bed stays at rest: enduring contacts, the inelastic-collapse trap of hard spheres
     "resting_bed": ["--U", "0.1", "--bed", "settled", "--particles", "3110", "--time", "0.02"],
     # strongly dissipative, rough collisions; without gas flow, so that the energy balance closes
