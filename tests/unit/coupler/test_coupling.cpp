@@ -7,6 +7,8 @@ namespace lecosim::coupler {
 namespace {
 
 using testing::cellField;
+using testing::exchangeConfig;
+using testing::swirlVelocity;
 using testing::Particles;
 using testing::randomParticles;
 
@@ -14,19 +16,9 @@ constexpr double dP = 1.545e-3;
 
 ExchangeConfig with(const std::string& coupling, const std::string& porosity,
                     const std::string& solidsAveraging, const std::string& interpolation) {
-  ExchangeConfig c;
+  ExchangeConfig c = exchangeConfig(porosity, solidsAveraging, interpolation);
   c.coupling = coupling;
-  c.porosity = porosity;
-  c.solidsAveraging = solidsAveraging;
-  c.interpolation = interpolation;
   return c;
-}
-
-std::vector<double> swirl(const UniformGrid& g) {
-  return cellField(g, [](const Eigen::Vector3d& x) {
-    return Eigen::Vector3d(0.3 + 20.0 * x.y(), 1.0 - 15.0 * x.x() + 40.0 * x.x() * x.y(),
-                           0.1 * std::sin(200.0 * x.x()));
-  });
 }
 
 // the cell holding a point, by hand
@@ -54,7 +46,7 @@ TEST(Coupling, PaperGasReceivesItsShareOfTheParticlesDragCellByCell) {
   // volumes in the cell's depth dz, sum V / (dx dy dz) = (2/3) s_c d_p / dz.
   const UniformGrid g = testing::paperGrid();
   const Particles p = randomParticles(g, 3000, dP, 21);
-  const auto u = swirl(g);
+  const auto u = swirlVelocity(g);
   const auto zero = std::vector<double>(3 * g.cellCount(), 0.0);
   std::vector<double> count(g.cellCount(), 0.0);
   for (std::size_t i = 0; i < p.size(); ++i) count[cellOf(g, p.x(i))] += 1.0;
@@ -94,7 +86,7 @@ TEST(Coupling, PaperShareComesFromEachParticlesOwnCellWithAreaWeighting) {
   // cell's solids fraction and gas fraction as the exchange reports them; summed here cell by cell.
   const UniformGrid g = testing::paperGrid();
   const Particles p = randomParticles(g, 3000, dP, 22);
-  const auto u = swirl(g);
+  const auto u = swirlVelocity(g);
   const auto zero = std::vector<double>(3 * g.cellCount(), 0.0);
   for (const char* porosity : {"A", "B", "XuYu"}) {
     Exchange e(g, with("paper", porosity, "areaWeighted", "areaWeighted"));
@@ -126,7 +118,7 @@ TEST(Coupling, PaperIsConservativeForTheTrueVolumeFractionIn3D) {
   // fraction); the share is 1 (to round-off): the gas receives minus the particles' drag
   const UniformGrid g({0, 0, 0}, {0.006, 0.006, 0.004}, {8, 12, 2});
   const Particles p = randomParticles(g, 2000, dP, 23);
-  const auto u = swirl(g);
+  const auto u = swirlVelocity(g);
   const auto zero = std::vector<double>(3 * g.cellCount(), 0.0);
   Exchange a(g, with("conservative", "3D", "areaWeighted", "areaWeighted"));
   Exchange b(g, with("paper", "3D", "areaWeighted", "areaWeighted"));

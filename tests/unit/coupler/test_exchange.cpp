@@ -7,26 +7,12 @@ namespace {
 
 using testing::allFinite;
 using testing::cellField;
+using testing::exchangeConfig;
+using testing::swirlVelocity;
 using testing::Particles;
 using testing::randomParticles;
 
 constexpr double dP = 1.545e-3;
-
-ExchangeConfig configWith(const std::string& porosity, const std::string& solidsAveraging,
-                          const std::string& interpolation = "areaWeighted") {
-  ExchangeConfig c;
-  c.porosity = porosity;
-  c.solidsAveraging = solidsAveraging;
-  c.interpolation = interpolation;
-  return c;
-}
-
-std::vector<double> swirl(const UniformGrid& g) {
-  return cellField(g, [](const Eigen::Vector3d& x) {
-    return Eigen::Vector3d(0.3 + 20.0 * x.y(), 1.0 - 15.0 * x.x() + 40.0 * x.x() * x.y(),
-                           0.1 * std::sin(200.0 * x.x()));
-  });
-}
 
 std::vector<double> uniform(const UniformGrid& g, const Eigen::Vector3d& value) {
   return cellField(g, [&](const Eigen::Vector3d&) { return value; });
@@ -53,14 +39,14 @@ TEST(Exchange, DistributedSolidsVolumeEqualsParticleVolume) {
     p.add(flat.origin(), {0, 0, 0}, dP);  // domain corners and a cell face
     p.add(flat.upper(), {0, 0, 0}, dP);
     p.add({flat.spacing().x(), 0.3, 0.0}, {0, 0, 0}, dP);
-    Exchange e(flat, configWith("A", averaging));
+    Exchange e(flat, exchangeConfig("A", averaging));
     e.computeGasFraction(p.view());
     double counted = 0.0;
     for (double s : e.solidsFraction2D()) counted += s * flat.cellArea();
     EXPECT_NEAR(counted, double(p.size()) * discArea(dP), 1e-12 * counted) << averaging;
 
     const Particles q = randomParticles(cube, 2000, 1e-3);
-    Exchange e3(cube, configWith("3D", averaging));
+    Exchange e3(cube, exchangeConfig("3D", averaging));
     e3.computeGasFraction(q.view());
     double volume = 0.0;
     for (double s : e3.solidsFraction2D()) volume += s * cube.cellVolume();
@@ -72,7 +58,7 @@ TEST(Exchange, GasFractionIsTheStrategyOfTheCountedSolidsClamped) {
   const UniformGrid g = testing::paperGrid();
   const Particles p = randomParticles(g, 4000, dP, 3);
   for (const auto& name : porosityStrategies().names()) {
-    ExchangeConfig config = configWith(name, "centreCounting");
+    ExchangeConfig config = exchangeConfig(name, "centreCounting");
     Exchange e(g, config);
     e.computeGasFraction(p.view());
     std::vector<double> count(g.cellCount(), 0.0);  // particles per cell, counted here
@@ -103,7 +89,7 @@ TEST(Exchange, GasFractionIsTheStrategyOfTheCountedSolidsClamped) {
 TEST(Exchange, ThreeDimensionalGasFractionIsTheSphereVolumeFraction) {
   const UniformGrid g({0.0, 0.0, 0.0}, {0.004, 0.005, 0.006}, {5, 4, 3});
   const Particles p = randomParticles(g, 900, 1e-3, 9);
-  ExchangeConfig config = configWith("3D", "centreCounting");
+  ExchangeConfig config = exchangeConfig("3D", "centreCounting");
   Exchange e(g, config);
   e.computeGasFraction(p.view());
   std::vector<double> count(g.cellCount(), 0.0);
@@ -127,10 +113,10 @@ TEST(Exchange, MomentumGivenToTheGasIsMinusTheDragOnTheParticles) {
     for (const auto& interpolation : averagingSchemes().names())
       for (const UniformGrid* g : {&flat, &cube}) {
         Particles p = randomParticles(*g, 2500, 1.2e-3, 5);
-        ExchangeConfig config = configWith(g->is2D() ? "A" : "3D", "areaWeighted", interpolation);
+        ExchangeConfig config = exchangeConfig(g->is2D() ? "A" : "3D", "areaWeighted", interpolation);
         config.dragLaw = drag;
         Exchange e(*g, config);
-        const auto u = swirl(*g);
+        const auto u = swirlVelocity(*g);
         const auto zero = uniform(*g, Eigen::Vector3d::Zero());
         e.exchange(p.view(), {u, zero, {}});
         Eigen::Vector3d particles = Eigen::Vector3d::Zero(), gas = Eigen::Vector3d::Zero();
@@ -218,7 +204,7 @@ TEST(Exchange, ForcesSeeTheParticlesWhereComputeForcesIsGivenThem) {
     before.add({x, y, 0.0}, Eigen::Vector3d::Zero(), dP);
     after.add({moved, y, 0.0}, {0.0, 0.2 + b * moved, 0.0}, dP);
   }
-  Exchange e(g, configWith("A", "areaWeighted"));  // one scheme both ways: the weights are shared
+  Exchange e(g, exchangeConfig("A", "areaWeighted"));  // one scheme both ways: the weights are shared
   e.computeGasFraction(before.view());
   e.computeForces(after.view(), {gas, uniform(g, Eigen::Vector3d::Zero()), {}});
   for (std::size_t i = 0; i < after.size(); ++i) {
@@ -233,7 +219,7 @@ TEST(Exchange, ForcesSeeTheParticlesWhereComputeForcesIsGivenThem) {
 TEST(Exchange, ShearForceOnlyWhenSwitchedOn) {
   const UniformGrid g = testing::paperGrid();
   const Particles p = randomParticles(g, 50, dP);
-  const auto u = swirl(g), gp = uniform(g, {0, -5000, 0}), tau = uniform(g, {3.0, 4.0, 0.0});
+  const auto u = swirlVelocity(g), gp = uniform(g, {0, -5000, 0}), tau = uniform(g, {3.0, 4.0, 0.0});
   ExchangeConfig config;
   Exchange off(g, config);
   off.exchange(p.view(), {u, gp, tau});
@@ -278,7 +264,7 @@ TEST(Exchange, PressureGradientForceIsExactlyMinusVGradP) {
   const UniformGrid g = testing::paperGrid();
   const Particles p = randomParticles(g, 300, dP);
   const Eigen::Vector3d gradP(40.0, -7000.0, 0.0);
-  const auto u = swirl(g), gp = uniform(g, gradP);
+  const auto u = swirlVelocity(g), gp = uniform(g, gradP);
   ExchangeConfig config;
   config.pressureGradientForce = false;
   Exchange off(g, config);
@@ -300,7 +286,7 @@ TEST(Exchange, RadiiGiveTheSameAsDiameters) {
   const UniformGrid g = testing::paperGrid();
   const Particles p = randomParticles(g, 300, dP);
   const std::vector<double> radii(p.size(), dP / 2.0);
-  const auto u = swirl(g), gp = uniform(g, {0, -5000, 0});
+  const auto u = swirlVelocity(g), gp = uniform(g, {0, -5000, 0});
   Exchange a(g, ExchangeConfig{}), b(g, ExchangeConfig{});
   a.exchange(p.view(), {u, gp, {}});
   b.exchange({p.position, p.velocity, {}, radii, {}}, {u, gp, {}});
@@ -313,7 +299,7 @@ TEST(Exchange, EmptyGridAndNoParticles) {
   const UniformGrid g = testing::paperGrid();
   Exchange e(g, ExchangeConfig{});
   const Particles none;
-  e.exchange(none.view(), {swirl(g), uniform(g, {0, -1e4, 0}), {}});
+  e.exchange(none.view(), {swirlVelocity(g), uniform(g, {0, -1e4, 0}), {}});
   for (double eps : e.gasFraction()) EXPECT_EQ(eps, 1.0);
   for (double s : e.solidsFraction2D()) EXPECT_EQ(s, 0.0);
   EXPECT_TRUE(e.particleForce().empty());
@@ -328,8 +314,8 @@ TEST(Exchange, CrowdedCellIsClampedAndCounted) {
   for (int n = 0; n < 200; ++n)
     p.add({centre.x(), centre.y(), 0.0}, {0, 0, 0}, dP);  // 6 x the cell area
   for (const auto& porosity : porosityStrategies().names()) {
-    Exchange e(g, configWith(porosity, "centreCounting"));
-    e.exchange(p.view(), {swirl(g), uniform(g, {0, -5000, 0}), {}});
+    Exchange e(g, exchangeConfig(porosity, "centreCounting"));
+    e.exchange(p.view(), {swirlVelocity(g), uniform(g, {0, -5000, 0}), {}});
     EXPECT_EQ(e.gasFraction()[g.cellIndex(2, 3, 0)], e.config().minGasFraction) << porosity;
     EXPECT_EQ(e.clampedCellCount(), 1u) << porosity;
     expectAllOutputsFinite(e);
@@ -353,10 +339,10 @@ TEST(Exchange, AdversarialParticlesNeverGiveNaNOrInf) {
   for (const auto& drag : dragLaws().names())
     for (const auto& porosity : porosityStrategies().names())
       for (const auto& averaging : averagingSchemes().names()) {
-        ExchangeConfig config = configWith(porosity, averaging, averaging);
+        ExchangeConfig config = exchangeConfig(porosity, averaging, averaging);
         config.dragLaw = drag;
         Exchange e(g, config);
-        for (const auto& u : {uniform(g, Eigen::Vector3d::Zero()), swirl(g)}) {
+        for (const auto& u : {uniform(g, Eigen::Vector3d::Zero()), swirlVelocity(g)}) {
           e.exchange(p.view(), {u, uniform(g, Eigen::Vector3d::Zero()), {}});
           expectAllOutputsFinite(e);
         }
@@ -367,7 +353,7 @@ TEST(Exchange, BuffersAreReusedAcrossCalls) {
   const UniformGrid g = testing::paperGrid();
   const Particles p = randomParticles(g, 1000, dP);
   Exchange e(g, ExchangeConfig{});
-  const auto u = swirl(g), gp = uniform(g, {0, -5000, 0});
+  const auto u = swirlVelocity(g), gp = uniform(g, {0, -5000, 0});
   e.exchange(p.view(), {u, gp, {}});
   const std::vector<double> first = e.particleForce();
   const double* buffer = e.particleForce().data();
@@ -385,7 +371,7 @@ TEST(Exchange, CustomModelsCanBeInjected) {
   models.drag = std::make_unique<NoDrag>();
   Exchange e(g, ExchangeConfig{}, std::move(models));
   const Particles p = randomParticles(g, 10, dP);
-  e.exchange(p.view(), {swirl(g), uniform(g, {0, 0, 0}), {}});
+  e.exchange(p.view(), {swirlVelocity(g), uniform(g, {0, 0, 0}), {}});
   for (double f : e.particleForce()) EXPECT_EQ(f, 0.0);
 }
 
@@ -395,11 +381,11 @@ TEST(Exchange, InjectedSchemesUnderOneNameAreNotTakenForOne) {
   // two schemes give when selected by their own names (no weights shared between them).
   const UniformGrid g = testing::paperGrid();
   const Particles p = randomParticles(g, 200, dP);
-  const auto u = swirl(g), gradP = uniform(g, {0, -5000, 0});
+  const auto u = swirlVelocity(g), gradP = uniform(g, {0, -5000, 0});
   const GasFieldsView gas{u, gradP, {}};
-  Exchange named(g, configWith("A", "centreCounting", "areaWeighted"));
+  Exchange named(g, exchangeConfig("A", "centreCounting", "areaWeighted"));
   named.exchange(p.view(), gas);
-  ExchangeConfig labels = configWith("A", "areaWeighted", "areaWeighted");
+  ExchangeConfig labels = exchangeConfig("A", "areaWeighted", "areaWeighted");
   ExchangeModels models = ExchangeModels::fromConfig(labels);
   models.solidsAveraging = std::make_unique<CentreCounting>();
   Exchange injected(g, labels, std::move(models));

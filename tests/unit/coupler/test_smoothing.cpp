@@ -9,6 +9,8 @@ namespace lecosim::coupler {
 namespace {
 
 using testing::cellField;
+using testing::exchangeConfig;
+using testing::swirlVelocity;
 using testing::Particles;
 using testing::randomParticles;
 
@@ -16,19 +18,10 @@ constexpr double dP = 1.545e-3;
 
 ExchangeConfig smoothed(const std::string& porosity, const std::string& solidsAveraging,
                         double length) {
-  ExchangeConfig c;
-  c.porosity = porosity;
-  c.solidsAveraging = solidsAveraging;
+  ExchangeConfig c = exchangeConfig(porosity, solidsAveraging);
   c.smoothing = "diffusion";
   c.smoothingLength = length;
   return c;
-}
-
-std::vector<double> swirl(const UniformGrid& g) {
-  return cellField(g, [](const Eigen::Vector3d& x) {
-    return Eigen::Vector3d(0.3 + 20.0 * x.y(), 1.0 - 15.0 * x.x() + 40.0 * x.x() * x.y(),
-                           0.1 * std::sin(200.0 * x.x()));
-  });
 }
 
 std::vector<double> zeros(const UniformGrid& g) { return std::vector<double>(3 * g.cellCount()); }
@@ -56,7 +49,7 @@ TEST(Smoothing, ConservesSolidsVolumeAndMomentumExchangeForRandomParticles) {
         const Particles p = randomParticles(*g, 3000, dP, 11);
         const ExchangeConfig config = smoothed(g->is2D() ? "A" : "3D", averaging, length);
         Exchange e(*g, config);
-        const auto u = swirl(*g);
+        const auto u = swirlVelocity(*g);
         e.exchange(p.view(), {u, zeros(*g), {}});
         const std::string label = averaging + " L = " + std::to_string(length / dP) + " d_p";
         // solids: disc areas (2D) or sphere volumes (3D) of the particles, by hand
@@ -238,8 +231,8 @@ TEST(Smoothing, TwoDimensionalGridAndOneCellDirectionsAreLeftAlone) {
   for (const auto& averaging : averagingSchemes().names()) {
     Exchange e2(flat, smoothed("3D", averaging, 2.0 * dP));
     Exchange e3(deep, smoothed("3D", averaging, 2.0 * dP));
-    e2.exchange(p.view(), {swirl(flat), zeros(flat), {}});
-    e3.exchange(p.view(), {swirl(deep), zeros(deep), {}});
+    e2.exchange(p.view(), {swirlVelocity(flat), zeros(flat), {}});
+    e3.exchange(p.view(), {swirlVelocity(deep), zeros(deep), {}});
     for (std::size_t c = 0; c < flat.cellCount(); ++c) {
       EXPECT_NEAR(e2.gasFraction()[c], e3.gasFraction()[c], 1e-14) << averaging;
       EXPECT_NEAR(e2.implicitCoefficient()[c], e3.implicitCoefficient()[c],
@@ -256,7 +249,7 @@ TEST(Smoothing, TwoDimensionalGridAndOneCellDirectionsAreLeftAlone) {
 TEST(Smoothing, NoneAndZeroLengthChangeNothing) {
   const UniformGrid g = thinColumn();
   const Particles p = randomParticles(g, 800, dP, 2);
-  const auto u = swirl(g), gradP = zeros(g);
+  const auto u = swirlVelocity(g), gradP = zeros(g);
   const GasFieldsView gas{u, gradP, {}};
   ExchangeConfig plain;
   plain.porosity = "3D";

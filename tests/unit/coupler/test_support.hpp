@@ -86,4 +86,23 @@ inline UniformGrid paperGrid() {
   return UniformGrid({0.0, 0.0, -0.5 * 1.545e-3}, {9.97e-3, 9.97e-3, 1.545e-3}, {9, 50, 1});
 }
 
+/// An exchange with the named porosity strategy and averaging schemes, the rest at its defaults.
+inline ExchangeConfig exchangeConfig(const std::string& porosity, const std::string& solidsAveraging,
+                                     const std::string& interpolation = "areaWeighted") {
+  ExchangeConfig c;
+  c.porosity = porosity;
+  c.solidsAveraging = solidsAveraging;
+  c.interpolation = interpolation;
+  return c;
+}
+
+/// A smooth gas velocity whose three components all vary across the grid (no symmetry a wrong
+/// weight could hide behind).
+inline std::vector<double> swirlVelocity(const UniformGrid& g) {
+  return cellField(g, [](const Eigen::Vector3d& x) {
+    return Eigen::Vector3d(0.3 + 20.0 * x.y(), 1.0 - 15.0 * x.x() + 40.0 * x.x() * x.y(),
+                           0.1 * std::sin(200.0 * x.x()));
+  });
+}
+
 }  // namespace lecosim::coupler::testing
