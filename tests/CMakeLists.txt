@@ -51,16 +51,22 @@ function(_lecosim_missing_reason target out)
   set(${out} "${_why}" PARENT_SCOPE)
 endfunction()
 
-# lecosim_add_gtest(NAME SOURCES... LIBS libs... LABELS labels... [NEEDS target]
-#                   [WORKING_DIRECTORY dir]): a GoogleTest executable, its tests discovered.
-function(lecosim_add_gtest name)
-  cmake_parse_arguments(ARG "" "WORKING_DIRECTORY;NEEDS" "SOURCES;LIBS;LABELS" ${ARGN})
+# What every test function starts with: its labels checked, and without its NEEDS target in this
+# configuration a skipped test that says why (a macro, so that its return() leaves the caller).
+macro(_lecosim_declare_or_skip name)
   _lecosim_check_labels(${name} ${ARG_LABELS})
   if(ARG_NEEDS AND NOT TARGET ${ARG_NEEDS})
     _lecosim_missing_reason(${ARG_NEEDS} _why)
     lecosim_skip_test(${name} "${_why}" LABELS ${ARG_LABELS})
     return()
   endif()
+endmacro()
+
+# lecosim_add_gtest(NAME SOURCES... LIBS libs... LABELS labels... [NEEDS target]
+#                   [WORKING_DIRECTORY dir]): a GoogleTest executable, its tests discovered.
+function(lecosim_add_gtest name)
+  cmake_parse_arguments(ARG "" "WORKING_DIRECTORY;NEEDS" "SOURCES;LIBS;LABELS" ${ARGN})
+  _lecosim_declare_or_skip(${name})
   if(NOT ARG_WORKING_DIRECTORY)
     set(ARG_WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   endif()
@@ -82,12 +88,7 @@ endfunction()
 # The scripts find the build (for cases/*/run) through LECOSIM_BUILD.
 function(lecosim_add_python_test name)
   cmake_parse_arguments(ARG "" "SCRIPT;NEEDS;TIMEOUT" "ARGS;LABELS" ${ARGN})
-  _lecosim_check_labels(${name} ${ARG_LABELS})
-  if(ARG_NEEDS AND NOT TARGET ${ARG_NEEDS})
-    _lecosim_missing_reason(${ARG_NEEDS} _why)
-    lecosim_skip_test(${name} "${_why}" LABELS ${ARG_LABELS})
-    return()
-  endif()
+  _lecosim_declare_or_skip(${name})
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT ${LECOSIM_TEST_TIMEOUT})
   endif()
