@@ -98,9 +98,6 @@ public:
     //- Whether this rank holds a session
     bool runsHere() const { return bool(session_); }
 
-    //- LIGGGHTS' communicator (MPI_COMM_NULL where it does not run)
-    MPI_Comm comm() const { return comm_; }
-
     //- The session (only where runsHere())
     lecosim::LiggghtsSession& session() { return *session_; }
     const lecosim::LiggghtsSession& session() const { return *session_; }
