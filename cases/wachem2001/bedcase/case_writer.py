@@ -123,10 +123,11 @@ def coupling_entries(s):
         out.append("smoothingLength  %s;   // [m] --smoothing-length" % fd.number(s.smoothing_length))
     if s.coupling is not None:
         out.append("coupling         %s;   // --coupling" % s.coupling)
-    if s.collisions == "hardsphere":
+    if s.collisions == "hardsphere" and s.np > 1:
         # fix hardsphere/louge is serial: with --np > 1 LIGGGHTS runs on the master alone (the
-        # solver's default, slabs, runs it on every rank in the gas's slabs of rows)
-        out.append("particleDecomposition master;   // --collisions hardsphere (serial) with any --np")
+        # solver's default, slabs, runs it on every rank in the gas's slabs of rows; on one rank
+        # the key has no effect and is not written)
+        out.append("particleDecomposition master;   // --collisions hardsphere (serial) with --np > 1")
     return out
 
 
