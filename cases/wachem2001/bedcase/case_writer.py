@@ -12,7 +12,7 @@ import re
 import shutil
 
 from . import foamdict as fd
-from . import liggghts_script, loose_bed
+from . import beddata, decomposition, liggghts_script, loose_bed
 from .foamdict import Comment, Dict, List, Raw
 from .validation import CaseError
 
@@ -90,12 +90,43 @@ def write_properties(case, s):
 
 
 def write_decomposition(case, s, np_):
+    """system/decomposeParDict for --np N > 1 and, as decomposePar's method manual, the rank of every
+    cell in constant/cellDecomposition: slabs of whole rows rising with the rank, cut by
+    --decomposition (bedcase/decomposition.py) from the case's initial bed (<case>/bed.data).
+    Returns run.json's description of the cut (None on one rank)."""
+    if np_ == 1:
+        fd.write(os.path.join(case, "system", "decomposeParDict"), "dictionary", "decomposeParDict", Dict(
+            Comment("One MPI rank: not decomposed (decomposePar runs for --np N > 1 only)."),
+            ("numberOfSubdomains", 1), ("method", "simple"),
+            ("simpleCoeffs", Dict(("n", Raw("(1 1 1)")), ("delta", 0.001)))), liggghts_script.describe(s), WRITER)
+        return None
+    bed = beddata.BedData(os.path.join(case, "bed.data"))
+    counts = decomposition.row_counts(bed.positions[:, 1], s.rows, s.cell_height)
+    if s.decomposition == "balanced":
+        firsts = decomposition.balanced_rows(counts, np_)
+        why = ("balanced: each slab about 1/%d of the %d particles of the initial bed (bed.data), as LIGGGHTS runs on\n"
+               "every rank with the particles of its slab" % (np_, bed.atoms))
+    else:
+        firsts = decomposition.equal_rows(s.rows, np_)
+        why = "equal: the rows shared out as evenly as whole rows allow%s" % (
+            "\n(hard spheres: the particles run on the master, the gas alone is decomposed)" if s.collisions == "hardsphere" else "")
+    slabs = decomposition.slabs(firsts, s.rows, s.cell_height, counts)
     fd.write(os.path.join(case, "system", "decomposeParDict"), "dictionary", "decomposeParDict", Dict(
-        Comment("Read by decomposePar for --np N > 1: the tall column (%d x %d x %d cells) is cut into N slabs of whole\n"
-                "rows, one per MPI rank, so that each rank's cells are a horizontal band (few faces between ranks)."
-                % (s.cells, s.rows, s.depth_cells)),
-        ("numberOfSubdomains", np_), ("method", "simple"),
-        ("simpleCoeffs", Dict(("n", Raw("(1 %d 1)" % np_)), ("delta", 0.001)))), liggghts_script.describe(s), WRITER)
+        Comment("Read by decomposePar for --np N > 1: the column (%d x %d x %d cells) cut into %d slabs of whole rows, rank 0\n"
+                "at the bottom and the ranks rising with y (particleDecomposition slabs needs it).\n"
+                "--decomposition %s.\n"
+                "Rows of each rank: %s.\n"
+                "constant/%s gives the rank of every cell in blockMesh's order (x fastest, then y, then z)."
+                % (s.cells, s.rows, s.depth_cells, np_, why,
+                   ", ".join("%d-%d (%d particles)" % (sl["rows"][0], sl["rows"][1], sl["particles"]) for sl in slabs),
+                   decomposition.DATA_FILE)),
+        ("numberOfSubdomains", np_), ("method", "manual"),
+        ("manualCoeffs", Dict(("dataFile", '"%s"' % decomposition.DATA_FILE)))), liggghts_script.describe(s), WRITER)
+    fd.write_label_list(os.path.join(case, "constant", decomposition.DATA_FILE), decomposition.DATA_FILE,
+                        decomposition.cell_ranks(firsts, s.cells, s.rows, s.depth_cells),
+                        "the MPI rank of every gas cell (decomposePar method manual)", WRITER)
+    return {"method": s.decomposition, "decomposePar": "manual (constant/%s)" % decomposition.DATA_FILE,
+            "bed": "bed.data, %d particles" % bed.atoms, "slabs": slabs}
 
 
 def fill_template(rel, values, case):
@@ -141,7 +172,8 @@ def set_solver_controls(case, s, momentum_predictor):
 
 
 def write_case(s):
-    """A new case folder for the settings s (the folder is replaced)."""
+    """A new case folder for the settings s (the folder is replaced); returns run.json's description of
+    the decomposition (write_decomposition)."""
     case = s.case_dir
     shutil.rmtree(case, ignore_errors=True)
     for sub in ("0", "constant", "system", "post"):
@@ -149,7 +181,6 @@ def write_case(s):
     write_block_mesh(case, s)
     write_fields(case, s)
     write_properties(case, s)
-    write_decomposition(case, s, s.np)
     values = {"END_TIME": fd.number(s.time), "DT": fd.number(s.dt), "WRITE_INTERVAL": fd.number(s.write_interval),
               "DRAG": s.drag, "STRATEGY": s.strategy, "AVERAGING": s.averaging,
               "PRESSURE_GRADIENT_FORCE": s.pressure_gradient_force, "SHEAR_FORCE": s.shear_force}
@@ -169,3 +200,4 @@ def write_case(s):
         loose_bed.write_data(bed, lattice, s.seed, s.density, "%d particles on loose rows, seed %d (cases/wachem2001/run "
                              "--bed loose)" % (s.particles, s.seed))
     open(os.path.join(case, s.name + ".foam"), "w").close()   # for ParaView's OpenFOAM reader
+    return write_decomposition(case, s, s.np)

@@ -1,5 +1,6 @@
 """OpenFOAM dictionaries from Python: `write` formats a FoamFile from a structure (Dict of entries,
-List, tuples, numbers, words), and `set_entry` changes one entry of an existing dictionary file in
+List, tuples, numbers, words), `write_label_list` a labelList (decomposePar's manual cell
+decomposition), and `set_entry` changes one entry of an existing dictionary file in
 place, keeping everything else (comments included), found by its path of keywords
 ("PIMPLE/momentumPredictor"), and refuses unless exactly one entry matches.
 """
@@ -158,3 +159,13 @@ def get_entry(path, keypath):
         text = f.read()
     matches = _entries(text, keypath.split("/"))
     return text[matches[0][0]:matches[0][1]] if matches else None
+
+
+def write_label_list(path, obj, labels, what, writer):
+    """Writes the FoamFile `obj` of class labelList: the count, then one label a line in parentheses
+    (decomposePar's manual cell decomposition, constant/<dataFile>)."""
+    header = Dict(("version", "2.0"), ("format", "ascii"), ("class", "labelList"), ("object", obj))
+    text = (BANNER % (what, writer) + "FoamFile\n{\n" + "\n".join(_lines(header, 4)) + "\n}\n" + RULE + "\n"
+            + "%d\n(\n%s\n)\n" % (len(labels), "\n".join(str(int(v)) for v in labels)))
+    with open(path, "w") as f:
+        f.write(text)

@@ -20,8 +20,9 @@ def git_commit():
     return p.stdout.strip() if p.returncode == 0 else "unknown"
 
 
-def record(s):
-    """The run.json of a new run (times filled in at the end)."""
+def record(s, decomposition):
+    """The run.json of a new run (times filled in at the end); `decomposition`: the cut of the rows
+    into the ranks' slabs (case_writer.write_decomposition; None on one rank)."""
     return {
         "name": s.name, "strategy": s.strategy, "preset": s.preset, "U": s.U, "collisions": s.collisions,
         "dimension": s.dimension,
@@ -42,7 +43,7 @@ def record(s):
         "tangential_restitution": s.tangential_restitution, "tc_duration": s.tc_duration,
         "pressure_gradient_force": s.pressure_gradient_force, "shear_force": s.shear_force,
         "momentum_predictor": s.momentum_predictor or "off", "pressure_solver": s.pressure_solver or "auto",
-        "np": s.np, "write_interval": s.write_interval,
+        "np": s.np, "decomposition": decomposition or "none (one rank)", "write_interval": s.write_interval,
         "started": now(), "finished": "", "wall_seconds": None, "cpu_seconds": None,
         "git_commit": git_commit(),
     }
@@ -61,6 +62,14 @@ def write(case, r):
     with open(path_of(case), "w") as f:
         json.dump(r, f, indent=1)
         f.write("\n")
+
+
+def update(case, **entries):
+    """Sets entries of an existing run.json (a continued run's new decomposition)."""
+    if os.path.exists(path_of(case)):
+        r = read(case)
+        r.update({k: (v if v is not None else "none (one rank)") for k, v in entries.items()})
+        write(case, r)
 
 
 def finish(case, wall, cpu, end_time, np_):
