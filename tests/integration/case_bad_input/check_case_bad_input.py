@@ -94,6 +94,9 @@ def cases(work):
         (["--dt", "3e-4"], ["--dt 0.0003", "whole number of gas steps", "0.001 / n"]),
         (["--smoothing-length", "0.003"], ["--smoothing-length 0.003", "--smoothing diffusion"]),
         (["--pressure-solver", "sparseCholesky", "--np", "2"], ["--pressure-solver sparseCholesky", "PCG"]),
+        (["--decomposition", "even", "--np", "2", "--collisions", "hertz"], ["--decomposition 'even'", "balanced, equal"]),
+        (["--decomposition", "balanced"], ["--decomposition balanced", "--np 1"]),
+        (["--decomposition", "balanced", "--np", "2"], ["--decomposition balanced", "--collisions hardsphere", "use equal"]),
         (["--seed", "12345"], ["--bed settled", "cases/wachem2001/settle --particles 3110 --seed 12345"]),
         (["--strategy", "3D", "--particles", str(LOOSE_3D), "--bed", "loose"], ["--bed loose", "above the column's 0.5 m"]),
         # a case dictionary
