@@ -260,7 +260,7 @@ def check_momentum_balance(case, options, particles, dt, failures):
     the impulse of the pressure on the inlet and the outlet, of the momentum the gas carries in and
     out (the inlet gives U / eps of the bottom cells, template/0/U), of the weight of both, and of
     the part of the pressure-gradient force that the gas does not give: the particles get
-    -V_p grad p, the gas gives -(1 - eps) grad p per volume, and eq. 17 makes 1 - eps a translated
+    -V_p grad p (the solver's particlePressureGradient field), the gas gives -(1 - eps) grad p per volume, and eq. 17 makes 1 - eps a translated
     area fraction rather than the particles' volume fraction (3 to 5 % of the weight here).
     Left out: the side walls' friction on particles and gas, and the trapezoid rule over samples
     0.0025 s (forces) and 0.02 s (the pressure-gradient term, at the dumps) apart; 3 % of the
@@ -297,7 +297,9 @@ def check_momentum_balance(case, options, particles, dt, failures):
         name = "%g" % t
         eps = field(case, name, "gasFraction")
         grid = Grid(nx, len(eps))
-        dpdy = np.gradient(field(case, name, "p").reshape(grid.ny, grid.nx), grid.dy, axis=0)
+        # the vertical pressure gradient each cell's particles feel, as the solver gave it to them
+        # (particlePressureGradient.H: at a jump of the drag it is not the central difference of p)
+        dpdy = field(case, name, "particlePressureGradient")[:, 1].reshape(grid.ny, grid.nx)
         # the particles' volume per cell with the interpolation's (cloud-in-cell) weights
         volume = cloud_in_cell_solids(d["points"], grid) * grid.dx * grid.dy / (math.pi * D_P ** 2 / 4) * V_P
         unbalanced[t] = -np.sum((volume - (1 - eps.reshape(grid.ny, grid.nx)) * grid.cell_volume) * dpdy)
