@@ -22,6 +22,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <exception>
 #include <map>
 #include <tuple>
 #include <random>
@@ -30,6 +31,7 @@
 
 #include "lecosim/collision/engine.hpp"
 #include "lecosim/coupler/clock.hpp"
+#include "resting_bed.hpp"
 
 using namespace lecosim::collision;
 
@@ -230,6 +232,51 @@ void run_bed(benchmark::State& state, Scheduler sched, int dim = 2, bool local =
   if (it == results().end() || f.step_ms < it->second.step_ms) results()[key] = f;
 }
 
+/// The 3D column's packed bed at rest (17,562 spheres, cases/wachem2001/beds/settled-3D-N17562-
+/// seed2001.data; issue 21): gravity kicks every step, 50 untimed steps first. range(0): 1 the
+/// particles at rest sleep across steps (the engine's default), 0 every particle kicked and
+/// brought to rest again in every step (the resting-contact rule per step only).
+void BM_RestingBed3D(benchmark::State& state) {
+  const bool sleeping = state.range(0) != 0;
+  bench::RestingBed bed;
+  try {
+    bed = bench::read_resting_bed(LECOSIM_BED3D_FILE);
+  } catch (const std::exception& e) {
+    state.SkipWithError(e.what());
+    return;
+  }
+  EngineConfig c = bed.config();
+  c.sleep = sleeping;
+  Engine eng(c);
+  int k = 0;
+  for (; k < 50; ++k) {
+    bed.apply_gravity(9.81, kDt, sleeping);
+    eng.step(kDt, bed.arrays(sleeping), k * kDt);
+  }
+  long collisions = 0, max_one = 0, capped = 0, asleep = 0, steps = 0;
+  double cpu = 0.0;
+  for (auto _ : state) {
+    bed.apply_gravity(9.81, kDt, sleeping);
+    const StepStats& s = eng.step(kDt, bed.arrays(sleeping), k++ * kDt);
+    state.SetIterationTime(s.step_cpu_seconds);
+    cpu += s.step_cpu_seconds;
+    collisions += s.collisions;
+    max_one = std::max(max_one, s.max_collisions_one_particle);
+    capped += s.capped_particles;
+    asleep += s.sleeping_particles;
+    ++steps;
+  }
+  state.counters["coll_per_step"] = static_cast<double>(collisions) / steps;
+  state.counters["max_one"] = static_cast<double>(max_one);
+  state.counters["capped_per_step"] = static_cast<double>(capped) / steps;
+  state.counters["asleep_per_step"] = static_cast<double>(asleep) / steps;
+  std::printf("resting 3D bed, %zu particles, %s: %.3f ms per step (CPU), %.1f collisions per step, most of one "
+              "particle %ld, capped per step %.1f, asleep %.0f\n",
+              bed.n(), sleeping ? "asleep across steps" : "resting rule per step", 1e3 * cpu / steps,
+              static_cast<double>(collisions) / steps, max_one, static_cast<double>(capped) / steps,
+              static_cast<double>(asleep) / steps);
+}
+
 void BM_EventQueue(benchmark::State& state) { run_bed(state, Scheduler::EventQueue); }
 void BM_Reference(benchmark::State& state) { run_bed(state, Scheduler::RecomputeAll); }
 void BM_EventQueue3D(benchmark::State& state) { run_bed(state, Scheduler::EventQueue, 3); }
@@ -280,6 +327,9 @@ BENCHMARK(BM_EventQueueDriven)  // the size sweep with the beds in one stationar
     ->Unit(benchmark::kMillisecond)
     ->Iterations(300);
 BENCHMARK(BM_Reference)->Args({3110, 30, 30, 1, 0, 1})->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(10);
+BENCHMARK(BM_RestingBed3D)  // the 3D column's packed bed at rest: asleep across steps, and per step
+    ->Arg(1)->Iterations(300)->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RestingBed3D)->Arg(0)->Iterations(30)->UseManualTime()->Unit(benchmark::kMillisecond);
 
 namespace {
 /// `bench_collision --state N STEPS [GAMMA]`: the sweep's bed of N particles run for STEPS steps with the

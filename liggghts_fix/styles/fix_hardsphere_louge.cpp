@@ -33,13 +33,14 @@ namespace col = lecosim::collision;
 namespace {
 
 const char *const kKeywords =
-    "e, mu, xi, wall_e, wall_mu, wall_xi, tc, tc_velocity, rest_velocity, skin, max_collisions, max_events, "
+    "e, mu, xi, wall_e, wall_mu, wall_xi, tc, tc_velocity, rest_velocity, sleep (yes|no), wake_acceleration, "
+    "skin, max_collisions, max_events, "
     "overlap (error|allow), overlap_tolerance, sort_interval, scheduler (queue|reference), plane (px py pz nx ny nz)";
 
 enum Output {
   kCollisions = 0, kPairCollisions, kWallCollisions, kMaxOneParticle, kKeTrans, kKeRot,
   kTcActivations, kCapHits, kEscapes, kListUpdates, kStepMs, kCapped, kResting, kWoken, kFixCpuMs,
-  kTotalCollisions, kTotalCapped, kTotalResting, kOutputs
+  kTotalCollisions, kTotalCapped, kTotalResting, kSleeping, kWokenByForce, kWokenBySupport, kOutputs
 };
 
 /* The engine names its parameters by their place in EngineConfig; the fix's keywords name the
@@ -100,6 +101,7 @@ FixHardsphereLouge::FixHardsphereLouge(LAMMPS *lmp, int narg, char **arg) :
     else if (strcmp(key, "tc") == 0) config.tc = parse_number(key, val);
     else if (strcmp(key, "tc_velocity") == 0) config.tc_velocity = parse_number(key, val);
     else if (strcmp(key, "rest_velocity") == 0) config.rest_velocity = parse_number(key, val);
+    else if (strcmp(key, "wake_acceleration") == 0) config.wake_acceleration = parse_number(key, val);
     else if (strcmp(key, "skin") == 0) config.skin = parse_number(key, val);
     else if (strcmp(key, "max_collisions") == 0) config.max_collisions_per_particle = parse_integer(key, val);
     else if (strcmp(key, "max_events") == 0) config.max_events_per_particle = parse_integer(key, val);
@@ -110,6 +112,11 @@ FixHardsphereLouge::FixHardsphereLouge(LAMMPS *lmp, int narg, char **arg) :
       else if (strcmp(val, "allow") == 0) config.overlap = col::OverlapPolicy::Allow;
       else error->all(FLERR, (std::string("Fix hardsphere/louge overlap = ") + val +
                               " is invalid: must be error or allow").c_str());
+    } else if (strcmp(key, "sleep") == 0) {
+      if (strcmp(val, "yes") == 0) config.sleep = true;
+      else if (strcmp(val, "no") == 0) config.sleep = false;
+      else error->all(FLERR, (std::string("Fix hardsphere/louge sleep = ") + val +
+                              " is invalid: must be yes or no").c_str());
     } else if (strcmp(key, "scheduler") == 0) {
       if (strcmp(val, "queue") == 0) config.scheduler = col::Scheduler::EventQueue;
       else if (strcmp(val, "reference") == 0) config.scheduler = col::Scheduler::RecomputeAll;
@@ -344,19 +351,29 @@ void FixHardsphereLouge::initial_integrate(int /*vflag*/)
   }
   mbuf.resize(n);
   idbuf.resize(n);
+  kbuf.resize(3 * n);
   const int *tag = atom->tag;
 
   for (size_t a = 0; a < n; a++) {
     const int i = index[a];
     // The force kick, in LIGGGHTS' convention a = f / rmass: fix gravity and fix couple/gas
-    // produce forces consistent with rmass (also in 2D, where rmass is a disk mass).
+    // produce forces consistent with rmass (also in 2D, where rmass is a disk mass). The engine
+    // gets every atom's kick; only the awake ones get it here (an asleep atom stays at rest unless
+    // the engine wakes it: docs/fix_hardsphere_louge.md, sleeping).
     const double dtm = dt / rmass[i];
-    double *vi = v[i];
     const double *fi = f[i];
-    vi[0] += dtm * fi[0];
-    vi[1] += dtm * fi[1];
-    if (dim == 3) vi[2] += dtm * fi[2];
-    if (torque) {
+    double *ki = &kbuf[3 * a];
+    ki[0] = dtm * fi[0];
+    ki[1] = dtm * fi[1];
+    ki[2] = dim == 3 ? dtm * fi[2] : 0.0;
+    const bool awake = history[i][col::kHistoryAsleep] != 1.0;
+    if (awake) {
+      double *vi = v[i];
+      vi[0] += ki[0];
+      vi[1] += ki[1];
+      if (dim == 3) vi[2] += ki[2];
+    }
+    if (torque && awake) {
       const double dti = dt / (0.4 * rmass[i] * radius[i] * radius[i]);
       if (dim == 2) omega[i][2] += dti * torque[i][2];
       else
@@ -387,6 +404,7 @@ void FixHardsphereLouge::initial_integrate(int /*vflag*/)
   p.mass = mbuf.data();
   p.id = idbuf.data();
   p.history = direct ? (nlocal ? history[0] : NULL) : hbuf.data();
+  p.kick = kbuf.data();
   const double start_time = step_start_time();
   try {
     engine->step(dt, p, start_time);
@@ -459,7 +477,7 @@ double FixHardsphereLouge::compute_scalar()
 }
 
 /* ----------------------------------------------------------------------
-   thermo: f_ID[1..18], see docs/fix_hardsphere_louge.md
+   thermo: f_ID[1..21], see docs/fix_hardsphere_louge.md
 ------------------------------------------------------------------------- */
 
 double FixHardsphereLouge::compute_vector(int n)
@@ -484,6 +502,9 @@ double FixHardsphereLouge::compute_vector(int n)
     case kTotalCollisions: return totals.collisions;
     case kTotalCapped: return totals.capped;
     case kTotalResting: return totals.resting;
+    case kSleeping: return static_cast<double>(s.sleeping_particles);
+    case kWokenByForce: return static_cast<double>(s.woken_by_force);
+    case kWokenBySupport: return static_cast<double>(s.woken_by_support);
     default: return 0.0;
   }
 }
@@ -493,7 +514,7 @@ double FixHardsphereLouge::compute_vector(int n)
 double FixHardsphereLouge::memory_usage()
 {
   return static_cast<double>((xbuf.capacity() + vbuf.capacity() + wbuf.capacity() + rbuf.capacity() +
-                              hbuf.capacity() + mbuf.capacity()) * sizeof(double) +
+                              hbuf.capacity() + mbuf.capacity() + kbuf.capacity()) * sizeof(double) +
                              idbuf.capacity() * sizeof(std::int64_t) + index.capacity() * sizeof(int)) +
          static_cast<double>(atom->nmax) * col::kHistoryValues * sizeof(double);
 }
@@ -512,11 +533,14 @@ void FixHardsphereLouge::copy_arrays(int i, int j, int)
   for (int k = 0; k < col::kHistoryValues; k++) history[j][k] = history[i][k];
 }
 
-/* a new atom: no bounding sphere yet (NaN centre), no collision yet (-inf) */
+/* a new atom: no bounding sphere yet (NaN centre), no collision yet (-inf), awake */
 void FixHardsphereLouge::set_arrays(int i)
 {
   for (int k = 0; k < 3; k++) history[i][col::kHistoryCentre + k] = NAN;
   history[i][col::kHistoryLastCollision] = -INFINITY;
+  history[i][col::kHistoryAsleep] = 0.0;
+  for (int k = 0; k < 3; k++) history[i][col::kHistorySleepKick + k] = 0.0;
+  history[i][col::kHistorySupport] = -1.0;
 }
 
 int FixHardsphereLouge::pack_exchange(int i, double *buf)

@@ -80,6 +80,7 @@ class FixHardsphereLouge : public Fix {
   std::vector<int> index;                    // local indices of the group's atoms
   std::vector<double> xbuf, vbuf, wbuf, rbuf, hbuf;  // copies of the group's atoms (group != all)
   std::vector<double> mbuf;                  // sphere masses
+  std::vector<double> kbuf;                  // this step's kick dt f / rmass of every atom of the group
   std::vector<std::int64_t> idbuf;           // atom IDs: the engine's tie-break key
   std::vector<std::string> warnings;         // collected from the engine during a step
   double step_cpu_ms = 0.0;                   // CPU time of the last initial_integrate (output 15)

@@ -121,6 +121,15 @@ inline void EngineD<D>::come_to_rest(int i, int partner, double t) {
   mi.last_partner = partner;
   dynamics_[i].last_collision = time + t;
   ++stats.resting_particles;
+  if (sleeping_) {  // what it falls asleep with, if it stays at rest to the end of the step
+    SleepRecord& z = sleep_[i];
+    const double* k = kick_ + 3 * order_.caller_of(i);
+    for (int a = 0; a < 3; ++a) {
+      z.kick[a] = a < D ? k[a] : 0.0;
+      z.acceleration[a] = z.kick[a] / horizon_;
+    }
+    z.support = partner;
+  }
 }
 
 /// A particle at rest is hit by one that is not slow: it takes part in the collision as a free
@@ -129,6 +138,8 @@ template <int D>
 inline void EngineD<D>::wake_if_resting(int i) {
   if (predictions_[i].state != Stillness::resting) return;
   predictions_[i].state = Stillness::moving;
+  if (on(kept_asleep_[i])) ++kept_woken_;
+  kept_asleep_[i] = Flag::no;  // no longer asleep through the whole step
   ++stats.woken_particles;
 }
 

@@ -57,6 +57,7 @@ void validate_config(const EngineConfig& c) {
   requireRange("tc", c.tc, 0.0, inf, "s; 0 disables the TC model", Bound::closed, Bound::open);
   requireRange("tc_velocity", c.tc_velocity, 0.0, inf, "m/s; inf: the plain TC model", Bound::open);
   requireRange("rest_velocity", c.rest_velocity, 0.0, inf, "m/s; 0 disables the resting-contact rule", Bound::closed, Bound::open);
+  requireRange("wake_acceleration", c.wake_acceleration, 0.0, inf, "m/s^2; inf: never woken by the force", Bound::open);
   if (c.max_collisions_per_particle < 1) {
     failInput("max_collisions_per_particle", std::to_string(c.max_collisions_per_particle), "must be >= 1");
   }

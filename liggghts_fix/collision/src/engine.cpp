@@ -46,7 +46,9 @@ const StepStats& EngineD<D>::step(double dt, const ParticleArrays& p, double sta
   const long caps_before = stats.cap_hits;
   stats = StepStats{};
   stats.cap_hits = caps_before;
-  load(p);  // may throw; the caller's arrays are untouched until write_back()
+  sleeping_ = cfg.sleep && p.kick != nullptr && cfg.rest_velocity > 0.0;
+  kick_ = p.kick;
+  load(p, dt);  // may throw; the caller's arrays are untouched until write_back()
   renew_lists_ahead(dt, p);
   predict_all(dt);
   stats.rebuild_seconds = coupler::wallSeconds() - wall_start;

@@ -86,19 +86,32 @@ class EngineD final : public Engine::Impl {
   void rebuild_list(int i, double t, double lead = 0.0);
   void spatial_sort(bool lists_built);
   // ------------------------------------------------------------ loading.hpp
-  void load(const ParticleArrays& p);
+  void load(const ParticleArrays& p, double dt);
+  enum Sleeper : std::uint8_t { kAwake, kKept, kWokenWithKick, kWokenAsGiven };
+  Sleeper keep_asleep(int s, int i, const ParticleArrays& p, double dt);
+  int check_sleepers(const ParticleArrays& p, double dt, bool full);
+  struct LoadResult {
+    bool full;
+    int moved;
+    double spin_sum;
+  };
+  template <bool Sleeping>
+  LoadResult load_particles(const ParticleArrays& p, bool full, int moved);
+  void stamp_sleepers_near_awake();
   void require_finite(const ParticleArrays& p);
   [[noreturn]] void fail_radius_or_mass(int i, double r, double m);
   void resize(int n);
   void reset_order(const std::int64_t* id);
   void full_rebuild();
-  void restore_history(const ParticleArrays& p);
+  void restore_history(const ParticleArrays& p, double dt);
   bool left_sphere(int s);
   void renew_lists_ahead(double dt, const ParticleArrays& p);
   void check_overlaps() const;
   // ------------------------------------------------------------ predictor.hpp
   void recompute(int i, double t);
   void predict_all(double dt);
+  template <bool OnlyActive>
+  void predict_pass(double dt, bool queue);
   void set_event(int i, double t, EventKind k, int partner, std::uint32_t partner_version);
   bool mutual_last(int i, int j) const {
     return motion_[i].last_partner == j && motion_[j].last_partner == i;
@@ -122,6 +135,12 @@ class EngineD final : public Engine::Impl {
   double run_reference(double dt);
   // ------------------------------------------------------------ write_back.hpp
   void write_back(const ParticleArrays& p, double t_end);
+  struct WriteSums {
+    double ke_translational = 0.0, ke_rotational = 0.0;
+    long escapes = 0;
+  };
+  template <bool Listed, bool Sleeping>
+  long write_particles(const ParticleArrays& p, double t_end, WriteSums& sums);
 
   Vec pos(int i, double t) const { return motion_[i].x0 + motion_[i].v * t; }
   static Vec3 embed(const Vec& a) {
@@ -149,6 +168,31 @@ class EngineD final : public Engine::Impl {
   NeighbourLists lists_;
   long updates_since_sort_ = 0;  ///< neighbour-list updates since the last spatial sort
   std::vector<int> moved_;       ///< scratch: particles whose lists are renewed at the step start
+  // sleeping across steps (EngineConfig::sleep, with the caller's kicks)
+  bool sleeping_ = false;              ///< this step: particles at rest stay asleep
+  const double* kick_ = nullptr;       ///< this step's kicks, in the caller's order
+  std::vector<SleepRecord> sleep_;     ///< per slot: what an asleep particle fell asleep with
+  std::vector<Flag> asleep_;   ///< per slot: asleep at the end of the last step
+  std::vector<Flag> kept_asleep_;  ///< per slot: asleep at the start of this step (not woken in load)
+  std::vector<Sleeper> woken_by_;      ///< per slot: check_sleepers()' verdict, read by load()
+  std::vector<std::uint32_t> near_awake_;  ///< per slot: == stamp_: an asleep particle with an awake neighbour
+  std::uint32_t stamp_ = 0;
+  long asleep_at_start_ = 0;           ///< particles asleep at the start of this step
+  bool any_asleep_ = false;            ///< some asleep_ is yes (else every flag is no: nothing to keep in order)
+  // With particles asleep, a step touches only the active ones (awake, or asleep next to an awake
+  // one): the others' predictions stay clean (no event, out of the calendar) from step to step.
+  std::vector<int> active_;            ///< this step's active slots, ascending
+  std::vector<std::uint32_t> marked_;  ///< per slot: == stamp_: in active_ or dirty_ this step
+  std::vector<int> dirty_;             ///< slots whose prediction this step made (to be cleaned next step)
+  bool all_dirty_ = true;              ///< every prediction to be cleaned (a step without the active list)
+  long kept_woken_ = 0;                ///< particles kept asleep at the start, woken by an impact in this step
+  std::vector<int> callers_;           ///< write_back(): the caller's indices of the particles to write
+  void touch(int j) {
+    if (marked_[j] != stamp_) {
+      marked_[j] = stamp_;
+      dirty_.push_back(j);
+    }
+  }
   // the step
   EventCalendar<Prediction> calendar_;
   double horizon_ = 0.0;    ///< dt of the step
@@ -162,6 +206,8 @@ class EngineD final : public Engine::Impl {
     std::vector<Prediction> predictions;
     std::vector<Dynamics> dynamics;
     std::vector<Vec> shift;
+    std::vector<SleepRecord> sleep;
+    std::vector<Flag> asleep, kept_asleep;
     std::vector<int> ints;
     std::vector<std::int64_t> ids;
   } sort_;
@@ -179,7 +225,8 @@ template <int D>
 std::size_t EngineD<D>::working_set_bytes() const noexcept {
   auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
   return bytes(motion_) + bytes(predictions_) + bytes(dynamics_) + bytes(shift_) + lists_.bytes() + grid_.bytes() +
-         calendar_.bytes() + bytes(moved_) + order_.bytes();
+         calendar_.bytes() + bytes(moved_) + order_.bytes() + bytes(sleep_) + bytes(asleep_) + bytes(kept_asleep_) +
+         bytes(near_awake_);
 }
 
 }  // namespace detail

@@ -70,6 +70,7 @@ inline bool EngineD<D>::execute(int i, long events, bool& capped) {
       }
       recompute(i, t);
       recompute(j, t);
+      if (!all_dirty_) touch(j);  // j may have been clean (asleep, not active)
       if (cfg.scheduler == Scheduler::EventQueue) calendar_.update(j);
       return true;
     }
@@ -99,6 +100,7 @@ inline bool EngineD<D>::execute(int i, long events, bool& capped) {
       const long rebuilds = stats.full_rebuilds;
       rebuild_list(i, t);
       if (stats.full_rebuilds != rebuilds) {
+        all_dirty_ = true;
         for (int k = 0; k < n_; ++k) recompute(k, t);  // lists were widened: refresh everybody
         if (cfg.scheduler == Scheduler::EventQueue) {
           for (int k = 0; k < n_; ++k) calendar_.update(k);

@@ -135,6 +135,7 @@ inline void EngineD<D>::rebuild_list(int i, double t, double lead) {
 template <int D>
 inline void EngineD<D>::spatial_sort(bool lists_built) {
   updates_since_sort_ = 0;
+  all_dirty_ = true;  // the slots of the dirty predictions change
   auto& order = sort_.order;
   order.resize(n_);
   for (int s = 0; s < n_; ++s) {
@@ -158,6 +159,13 @@ inline void EngineD<D>::spatial_sort(bool lists_built) {
   permute(predictions_, sort_.predictions);
   permute(dynamics_, sort_.dynamics);
   permute(shift_, sort_.shift);
+  if (any_asleep_ || asleep_at_start_ > 0) {  // else every flag is no and no record is in use
+    permute(sleep_, sort_.sleep);
+    permute(asleep_, sort_.asleep);
+    permute(kept_asleep_, sort_.kept_asleep);
+    for (SleepRecord& z : sleep_)
+      if (z.support >= 0) z.support = sort_.new_slot[z.support];
+  }
   order_.relabel([&](auto& v) {
     if constexpr (std::is_same_v<std::decay_t<decltype(v)>, std::vector<int>>) permute(v, sort_.ints);
     else permute(v, sort_.ids);

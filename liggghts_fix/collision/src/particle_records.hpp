@@ -4,6 +4,7 @@
 // neighbours' Motion; a collision also reads both partners' Dynamics. Beyond the caches an event's
 // accesses go to memory one line each, so a record never straddles two cache lines.
 #include <cstdint>
+#include <cstring>
 #include <limits>
 
 #include <Eigen/Core>
@@ -61,6 +62,29 @@ struct alignas(64) Dynamics {
   double mass = 0.0, inv_mass = 0.0, inv_inertia = 0.0;
   Vec3 spin = Vec3::Zero();
 };
+
+/// What a particle asleep across steps keeps (EngineConfig::sleep): the net external acceleration
+/// it fell asleep with and its support, the body it came to rest on (a slot, wall_code(w),
+/// kNoPartner, or kSupportLost when the caller's history named a particle that is gone).
+struct alignas(64) SleepRecord {
+  Vec3 acceleration = Vec3::Zero();  ///< net external acceleration when it fell asleep, m/s^2
+  Vec3 kick = Vec3::Zero();          ///< the kick of that step: the same kick again is the same force
+  int support = kNoPartner;
+};
+constexpr int kSupportLost = -(1 << 30);
+
+/// A per-slot yes/no that is not a character type: a store through an unsigned char may alias any
+/// object, and the compiler then reloads every pointer after it in the loops over the particles.
+enum class Flag : std::uint8_t { no = 0, yes = 1 };
+inline bool on(Flag f) { return f == Flag::yes; }
+inline Flag flag(bool b) { return b ? Flag::yes : Flag::no; }
+
+/// The bits of a double (a velocity component is zero iff its bits shifted left by one are).
+inline std::uint64_t bits_of(double x) {
+  std::uint64_t b;
+  std::memcpy(&b, &x, sizeof b);
+  return b;
+}
 
 static_assert(sizeof(Prediction) == 64 && sizeof(Dynamics) == 64, "one line per record");
 static_assert(sizeof(Motion<2>) == 64 && sizeof(Motion<3>) == 128, "Motion: one line in 2D, two in 3D");

@@ -80,6 +80,16 @@ class SlotOrder {
     std::copy(id, id + n_, caller_id_.begin());
   }
 
+  /// The slot of the particle with this id, right after reset() (-1: no such id); without ids the
+  /// value is the caller's index.
+  int slot_of_id(std::int64_t value) const {
+    if (!have_ids_) return value >= 0 && value < n_ ? static_cast<int>(value) : -1;
+    const auto it = std::lower_bound(caller_by_id_.begin(), caller_by_id_.end(), std::make_pair(value, 0));
+    return it != caller_by_id_.end() && it->first == value ? it->second : -1;
+  }
+  /// What names slot s to the caller: its id, or its index without ids.
+  std::int64_t name_of(int s) const { return have_ids_ ? id_[s] : caller_of_[s]; }
+
   /// The slots were renumbered (spatial sort): permute(v) reorders a per-slot vector.
   template <class Permute>
   void relabel(Permute&& permute) {

@@ -8,6 +8,8 @@ lecosim_add_gtest(test_collision_engine SOURCES test_engine.cpp LIBS lecosim_col
 lecosim_add_gtest(test_collision_order SOURCES test_order.cpp LIBS lecosim_collision LABELS unit)
 # the per-particle history and GlobalHistory: an engine rebuilt from them continues bit for bit
 lecosim_add_gtest(test_collision_history SOURCES test_history.cpp LIBS lecosim_collision LABELS unit)
+# sleeping across steps: at rest without cost, woken by impacts, force changes and lost supports
+lecosim_add_gtest(test_collision_sleeping SOURCES test_sleeping.cpp LIBS lecosim_collision LABELS unit)
 lecosim_add_gtest(test_collision_bad_input SOURCES test_bad_input.cpp LIBS lecosim_collision LABELS "unit;bad-input")
 lecosim_add_gtest(test_collision_stress SOURCES test_stress.cpp LIBS lecosim_collision LABELS "unit;stress")
 
@@ -43,6 +45,7 @@ if(TARGET lecosim-liggghts)
   _hs_test(bad_xi "Fix hardsphere/louge wall_xi = 2 \\[-\\]: must lie in \\[-1, 1\\]" bad-input)
   _hs_test(bad_tc "Fix hardsphere/louge tc = -1 \\[s; 0 disables the TC model\\]: must lie in \\[0, inf\\)" bad-input)
   _hs_test(bad_rest_velocity "Fix hardsphere/louge rest_velocity = -0.01 \\[m/s; 0 disables the resting-contact rule\\]: must lie in \\[0, inf\\)" bad-input)
+  _hs_test(bad_sleep "Fix hardsphere/louge sleep = maybe is invalid: must be yes or no" bad-input)
   _hs_test(bad_nonfinite "Fix hardsphere/louge: atom ID 2: particle 1 has a non-finite velocity \\(inf, " bad-input)
   _hs_test(group_outside "Fix hardsphere/louge: 1 atom\\(s\\) are outside group pair: the fix does not see them" integration)
   _hs_test(bad_keyword "Fix hardsphere/louge: unknown keyword foo; valid keywords are e, mu, xi" bad-input)

@@ -51,6 +51,8 @@ TEST(CollisionBadInput, EngineParameters) {
   expect_parameter_error([](EngineConfig& c) { c.tc = -1e-5; }, "tc = -1e-05 [s; 0 disables the TC model]: must lie in [0, inf)");
   expect_parameter_error([](EngineConfig& c) { c.tc_velocity = 0.0; }, "tc_velocity = 0 [m/s; inf: the plain TC model]: must lie in (0, inf]");
   expect_parameter_error([](EngineConfig& c) { c.rest_velocity = INFINITY; }, "rest_velocity = inf [m/s");
+  expect_parameter_error([](EngineConfig& c) { c.wake_acceleration = 0.0; },
+                         "wake_acceleration = 0 [m/s^2; inf: never woken by the force]: must lie in (0, inf]");
   expect_parameter_error([](EngineConfig& c) { c.max_collisions_per_particle = 0; }, "max_collisions_per_particle = 0: must be >= 1");
   expect_parameter_error([](EngineConfig& c) { c.max_events_per_particle = -5; }, "max_events_per_particle = -5: must be >= 1");
   expect_parameter_error([](EngineConfig& c) { c.overlap_tolerance = 0.9; }, "overlap_tolerance = 0.9 [-]: must lie in [0, 0.5]");

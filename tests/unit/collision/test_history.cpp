@@ -28,10 +28,12 @@ struct Host {
   System s;
   std::vector<std::int64_t> id;
   std::vector<double> history;
+  std::vector<double> kick;  ///< empty: no kicks given (nobody asleep across steps)
   ParticleArrays arrays() {
     ParticleArrays a = s.arrays();
     a.id = id.data();
     a.history = history.data();
+    if (!kick.empty()) a.kick = kick.data();
     return a;
   }
   /// The same particles in another storage order (history moved with them).
@@ -47,6 +49,7 @@ struct Host {
       to.id.push_back(id[i]);
       to.history.insert(to.history.end(), history.begin() + kHistoryValues * i,
                         history.begin() + kHistoryValues * (i + 1));
+      if (!kick.empty()) to.kick.insert(to.kick.end(), kick.begin() + 3 * i, kick.begin() + 3 * (i + 1));
     }
     *this = to;
   }
@@ -206,4 +209,53 @@ TEST(CollisionHistory, HistoryHoldsCentresAndCollisionTimes) {
     }
   }
   EXPECT_GT(collided, 10);
+}
+
+TEST(CollisionHistory, ASleepingBedRebuiltFromTheHistoryContinuesBitForBit) {
+  // Sleeping across steps (the caller's kicks given, applied to the awake particles only, as the
+  // LIGGGHTS fix does) with a noisy force (some asleep particles woken by its changes, others kept)
+  // on a settling 2D bed: engines rebuilt from the history every 7 or every 50 steps, the
+  // particles re-stored in another order each time, agree with one engine to the last bit.
+  const double r = 5e-4, dt = 1e-4;
+  const Case c = cases()[0];
+  EngineConfig cfg;
+  cfg.domain = c.domain;
+  cfg.warn = [](const std::string&) {};
+  for (const int every : {7, 50}) {
+    Host a = make_host(c.domain, r, 2.2 * r, c.vrms, 7);
+    a.kick.assign(3 * a.s.n(), 0.0);
+    Host b = a;
+    Engine whole(cfg);
+    auto split = std::make_unique<Engine>(cfg);
+    std::mt19937_64 rng(3);
+    std::normal_distribution<double> noise(0.0, 0.5);  // m/s^2, half the wake threshold
+    long asleep = 0, by_force = 0, steps_mostly_asleep = 0;
+    for (int k = 1; k <= 600; ++k) {
+      for (std::size_t i = 0; i < a.s.n(); ++i) {
+        const Vec3 kick = (c.gravity + Vec3(noise(rng), noise(rng), 0.0)) * dt;
+        for (Host* h : {&a, &b}) {
+          const std::size_t j = h->find(a.id[i]);
+          for (int q = 0; q < 3; ++q) h->kick[3 * j + q] = kick[q];
+          if (h->history[kHistoryValues * j + kHistoryAsleep] != 1.0)
+            for (int q = 0; q < 3; ++q) h->s.v[3 * j + q] += kick[q];
+        }
+      }
+      if (k % every == 0) {
+        const GlobalHistory g = split->global_history();
+        split = std::make_unique<Engine>(cfg);
+        split->resume(g);
+        b.permute(static_cast<unsigned>(k));
+      }
+      const double t0 = (k - 1) * dt;
+      whole.step(dt, a.arrays(), t0);
+      split->step(dt, b.arrays(), t0);
+      ASSERT_EQ(differing(a, b), 0) << "rebuilt every " << every << ", step " << k;
+      asleep = whole.last().sleeping_particles;
+      by_force += whole.last().woken_by_force;
+      steps_mostly_asleep += 2 * whole.last().sleeping_particles > static_cast<long>(a.s.n());
+    }
+    EXPECT_GT(asleep, static_cast<long>(a.s.n() / 2)) << every;  // the bed fell asleep
+    EXPECT_GT(by_force, 10) << every;                            // the noise woke some
+    EXPECT_GT(steps_mostly_asleep, 50) << every;                 // and left most asleep
+  }
 }

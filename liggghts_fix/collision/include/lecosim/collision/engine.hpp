@@ -76,6 +76,19 @@ struct EngineConfig {
   /// Sleep system, Bannerman et al.); see docs/collision.md, section 5. Default 0.01 m/s = 10 g dt
   /// at the paper's dt = 1e-4 s: it must exceed the velocity change of one step's forces.
   double rest_velocity = 0.01;
+  /// Sleeping across steps (with ParticleArrays::kick; docs/collision.md, section 5): a particle
+  /// brought to rest by the resting-contact rule stays at rest in the following steps (no kick, a
+  /// static body, no predictions of its own) until woken by (a) an impact of a particle that is not
+  /// slow (as within a step), (b) its net external acceleration (kick / dt) differing by more than
+  /// wake_acceleration from the one it came to rest with, (c) the body it came to rest on (its
+  /// support) moving away (farther than rest_velocity dt), or (d) the caller giving it a velocity
+  /// or spin. false: particles at rest move again at the next step (the resting-contact rule per
+  /// step only).
+  bool sleep = true;
+  /// Threshold of wake-up (b), m/s^2, > 0 (inf: never by the force). Default 1 m/s^2 ~ g/10: a gas
+  /// force that takes a tenth of a particle's weight away, or adds it, wakes it; the noise of
+  /// the forces on a packed bed stays below it.
+  double wake_acceleration = 1.0;
   /// Per-particle cap, >= 1: a particle with this many collisions in one step is brought to rest
   /// and acts as a static obstacle (infinite mass) for the rest of the step (resting contacts).
   long max_collisions_per_particle = 100;
@@ -100,12 +113,24 @@ struct EngineConfig {
 /// The per-particle state the engine keeps from one step to the next that changes trajectories,
 /// as kHistoryValues doubles per particle in a caller-owned array (ParticleArrays::history), in this
 /// order: the centre of the particle's bounding sphere (x, y, z; z = 0 in 2D; NaN: none yet), whose
-/// exits are events that set the round-off of later predictions, and the absolute time of the
-/// particle's last collision (the TC model; -inf: none). The engine writes it at the end of every
-/// step and reads it whenever it rebuilds from scratch (a new Engine, a changed set of particles):
-/// a host that keeps it with its particles (moves it when it reorders or migrates them, stores it
-/// in restart files) can rebuild the engine at any step and continue bit for bit.
-enum HistoryField : int { kHistoryCentre = 0, kHistoryLastCollision = 3, kHistoryValues = 4 };
+/// exits are events that set the round-off of later predictions; the absolute time of the
+/// particle's last collision (the TC model; -inf: none); whether it is asleep (1) or awake (0); the
+/// kick it fell asleep with (the velocity change of that step's forces, x, y, z, m/s: the same kick
+/// again is the same force); and its support, the body it
+/// came to rest on (the id of a particle, or its index without ids; -2 - w wall w; -1 none). The
+/// engine writes it at the end of every step and reads it whenever it rebuilds from scratch (a new
+/// Engine, a changed set of particles): a host that keeps it with its particles (moves it when it
+/// reorders or migrates them, stores it in restart files) can rebuild the engine at any step and
+/// continue bit for bit. A host that kicks its particles itself reads kHistoryAsleep: asleep
+/// particles get no kick (see ParticleArrays::kick).
+enum HistoryField : int {
+  kHistoryCentre = 0,
+  kHistoryLastCollision = 3,
+  kHistoryAsleep = 4,
+  kHistorySleepKick = 5,
+  kHistorySupport = 8,
+  kHistoryValues = 9
+};
 
 /// Caller-owned particle arrays, LAMMPS layout (x[3*i + k]). In 2D only x, y of x and v and the
 /// z component of omega are read and written; the rest is left untouched. Positions written back
@@ -129,6 +154,11 @@ struct ParticleArrays {
   /// optional per-particle history, kHistoryValues per particle (HistoryField; in/out). nullptr:
   /// a rebuild from scratch starts every particle afresh (no TC history, centres at the positions).
   double* history = nullptr;
+  /// optional velocity change of this step's forces, dt f / m (3 per particle, LAMMPS layout), which
+  /// the caller has added to v of every particle the history says is awake (kHistoryAsleep = 0)
+  /// and not to the asleep ones. With it (and the history) particles at rest sleep across steps
+  /// (EngineConfig::sleep); without it every particle is awake at every step.
+  const double* kick = nullptr;
 };
 
 /// What a host must hand from one Engine to the next, besides the per-particle history, to
@@ -149,6 +179,9 @@ struct StepStats {
   long capped_particles = 0;     ///< particles brought to rest by max_collisions_per_particle
   long resting_particles = 0;    ///< slow impacts on a static body that brought the particle to rest (rest_velocity)
   long woken_particles = 0;      ///< particles at rest set moving again by a faster impact
+  long woken_by_force = 0;       ///< asleep particles woken at the step start: net force changed (or a velocity given)
+  long woken_by_support = 0;     ///< asleep particles woken at the step start: their support moved away
+  long sleeping_particles = 0;   ///< particles asleep at the end of the step (a static body into the next step)
   long list_updates = 0;         ///< one particle's list renewed (exit event, or renewal at the step start)
   long stale_events = 0;         ///< invalidated predictions popped and recomputed
   long full_rebuilds = 0;        ///< neighbour lists rebuilt from scratch this step
