@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <memory>
 #include <numeric>
 #include <random>
 #include <string>
@@ -45,10 +46,18 @@ struct Bed {
   Vec3 gravity = Vec3::Zero();
   int steps = 300;
   int reorder_every = 0;  // > 0: the caller permutes its arrays (ids kept) every this many steps
+  bool sleeping = false;  // the caller gives kicks (to the awake particles) and keeps the history
+  int rebuild_every = 0;  // > 0: a new Engine from the history every this many steps
+  double noise = 0.0;     // m/s^2 of random force per component (sleeping beds)
+  std::vector<double> kick, history;
   std::size_t n() const { return r.size(); }
   ParticleArrays arrays() {
     ParticleArrays p{n(), x.data(), v.data(), w.data(), r.data(), m.data()};
     p.id = id.empty() ? nullptr : id.data();
+    if (sleeping) {
+      p.kick = kick.data();
+      p.history = history.data();
+    }
     return p;
   }
   void add(const Vec3& xi, const Vec3& vi, const Vec3& wi, double radius) {
@@ -73,6 +82,13 @@ struct Bed {
     apply3(x);
     apply3(v);
     apply3(w);
+    if (sleeping) {
+      apply3(kick);
+      std::vector<double> h2(history.size());
+      for (std::size_t i = 0; i < n(); ++i)
+        for (int k = 0; k < kHistoryValues; ++k) h2[kHistoryValues * i + k] = history[kHistoryValues * p[i] + k];
+      history.swap(h2);
+    }
     std::vector<double> r2(n()), m2(n());
     std::vector<std::int64_t> id2(n());
     for (std::size_t i = 0; i < n(); ++i) {
@@ -187,49 +203,115 @@ std::vector<Bed> beds() {
   return out;
 }
 
+/// Beds with particles asleep across steps (the kicks given, the history kept and engines rebuilt
+/// from it): hashed apart, so that the hash of the beds above stays comparable with older commits.
+std::vector<Bed> sleeping_beds() {
+  std::vector<Bed> out;
+  {  // 2D bed settling under gravity with a noisy force, reordered, engines rebuilt from the history
+    Bed b;
+    b.name = "2d-sleeping-history";
+    b.cfg.domain = box(2, Vec3(0.03, 0.03, 1.0));
+    fill(b, Vec3(0, 0, 0), Vec3(0.03, 0.02, 0), kD / 2, 1.62e-3, 0.05, 20.0, 5, 2);
+    b.id.resize(b.n());
+    std::iota(b.id.begin(), b.id.end(), 1);
+    b.gravity = Vec3(0, -9.81, 0);
+    b.steps = 800;
+    b.reorder_every = 90;
+    b.rebuild_every = 100;
+    b.noise = 0.4;
+    b.sleeping = true;
+    out.push_back(std::move(b));
+  }
+  {  // 3D, x periodic, the same with a support-losing event: the floor tilted by a plane
+    Bed b;
+    b.name = "3d-sleeping-periodic";
+    b.cfg.domain = box(3, Vec3(0.012, 0.008, 0.02));
+    b.cfg.domain.periodic[0] = true;
+    b.cfg.domain.face_wall[0] = b.cfg.domain.face_wall[1] = false;
+    fill(b, Vec3(0, 0, 0.002), Vec3(0.012, 0.008, 0.012), kD / 2, 1.7e-3, 0.05, 30.0, 6, 3);
+    b.id.resize(b.n());
+    std::iota(b.id.begin(), b.id.end(), 1);
+    b.gravity = Vec3(0, 0, -9.81);
+    b.steps = 600;
+    b.rebuild_every = 77;
+    b.noise = 0.3;
+    b.sleeping = true;
+    out.push_back(std::move(b));
+  }
+  return out;
+}
+
+/// Runs a bed, returns its hash; prints one line.
+std::uint64_t run_bed(Bed& b) {
+  long warnings = 0;
+  b.cfg.warn = [&warnings](const std::string&) { ++warnings; };
+  auto eng = std::make_unique<Engine>(b.cfg);
+  Hash h;
+  std::mt19937_64 rng(17), force(29);
+  std::normal_distribution<double> g(0.0, 1.0);
+  long coll = 0, pair = 0, wall = 0, tc = 0, frozen = 0, resting = 0, woken = 0, maxone = 0, updates = 0, asleep = 0;
+  const double dt = 1e-4;
+  const int dim = b.cfg.domain.dimension;
+  if (b.sleeping) {
+    b.kick.assign(3 * b.n(), 0.0);
+    b.history.assign(kHistoryValues * b.n(), std::nan(""));
+  }
+  for (int s = 1; s <= b.steps; ++s) {
+    if (b.reorder_every > 0 && s % b.reorder_every == 0) b.permute(rng);
+    if (b.rebuild_every > 0 && s % b.rebuild_every == 0) {
+      const GlobalHistory gh = eng->global_history();
+      eng = std::make_unique<Engine>(b.cfg);
+      eng->resume(gh);
+    }
+    for (std::size_t i = 0; i < b.n(); ++i) {
+      for (int k = 0; k < dim; ++k) {
+        const double dv = (b.gravity[k] + b.noise * g(force)) * dt;
+        if (b.sleeping) b.kick[3 * i + k] = dv;
+        if (!b.sleeping || b.history[kHistoryValues * i + kHistoryAsleep] != 1.0) b.v[3 * i + k] += dv;
+      }
+    }
+    const StepStats& st = eng->step(dt, b.arrays(), (s - 1) * dt);
+    h.bytes(b.x.data(), b.x.size() * sizeof(double));
+    h.bytes(b.v.data(), b.v.size() * sizeof(double));
+    h.bytes(b.w.data(), b.w.size() * sizeof(double));
+    for (long c : {st.collisions, st.pair_collisions, st.wall_collisions, st.sliding_collisions,
+                   st.max_collisions_one_particle, st.tc_activations, st.capped_particles, st.resting_particles,
+                   st.woken_particles, st.escapes, static_cast<long>(st.cap_reached)})
+      h.value(c);
+    if (b.sleeping) {
+      h.value(st.sleeping_particles);
+      h.value(st.woken_by_force);
+      h.value(st.woken_by_support);
+    }
+    coll += st.collisions;
+    pair += st.pair_collisions;
+    wall += st.wall_collisions;
+    tc += st.tc_activations;
+    frozen += st.capped_particles;
+    resting += st.resting_particles;
+    woken += st.woken_particles + st.woken_by_force + st.woken_by_support;
+    updates += st.list_updates;
+    asleep += st.sleeping_particles;
+    maxone = std::max(maxone, st.max_collisions_one_particle);
+  }
+  std::printf("%-20s %5zu particles %4d steps  hash %016" PRIx64
+              "  collisions %ld (pair %ld, wall %ld), tc %ld, capped %ld, resting %ld, woken %ld, max one %ld, "
+              "list updates %ld, escapes %ld, warnings %ld%s\n",
+              b.name.c_str(), b.n(), b.steps, h.h, coll, pair, wall, tc, frozen, resting, woken, maxone, updates,
+              eng->total_escapes(), warnings,
+              b.sleeping ? (", asleep (particle-steps) " + std::to_string(asleep)).c_str() : "");
+  return h.h;
+}
+
 }  // namespace
 
 int main() {
   Hash all;
   std::printf("lecosim collision replay hash (FNV-1a over x, v, omega and the collision counts after every step)\n");
-  for (Bed& b : beds()) {
-    long warnings = 0;
-    b.cfg.warn = [&warnings](const std::string&) { ++warnings; };
-    Engine eng(b.cfg);
-    Hash h;
-    std::mt19937_64 rng(17);
-    long coll = 0, pair = 0, wall = 0, tc = 0, frozen = 0, resting = 0, woken = 0, maxone = 0, updates = 0;
-    const double dt = 1e-4;
-    const int dim = b.cfg.domain.dimension;
-    for (int s = 1; s <= b.steps; ++s) {
-      if (b.reorder_every > 0 && s % b.reorder_every == 0) b.permute(rng);
-      for (std::size_t i = 0; i < b.n(); ++i)
-        for (int k = 0; k < dim; ++k) b.v[3 * i + k] += b.gravity[k] * dt;
-      const StepStats& st = eng.step(dt, b.arrays());
-      h.bytes(b.x.data(), b.x.size() * sizeof(double));
-      h.bytes(b.v.data(), b.v.size() * sizeof(double));
-      h.bytes(b.w.data(), b.w.size() * sizeof(double));
-      for (long c : {st.collisions, st.pair_collisions, st.wall_collisions, st.sliding_collisions,
-                     st.max_collisions_one_particle, st.tc_activations, st.capped_particles, st.resting_particles,
-                     st.woken_particles, st.escapes, static_cast<long>(st.cap_reached)})
-        h.value(c);
-      coll += st.collisions;
-      pair += st.pair_collisions;
-      wall += st.wall_collisions;
-      tc += st.tc_activations;
-      frozen += st.capped_particles;
-      resting += st.resting_particles;
-      woken += st.woken_particles;
-      updates += st.list_updates;
-      maxone = std::max(maxone, st.max_collisions_one_particle);
-    }
-    all.value(static_cast<long>(h.h));
-    std::printf("%-20s %5zu particles %4d steps  hash %016" PRIx64
-                "  collisions %ld (pair %ld, wall %ld), tc %ld, capped %ld, resting %ld, woken %ld, max one %ld, "
-                "list updates %ld, escapes %ld, warnings %ld\n",
-                b.name.c_str(), b.n(), b.steps, h.h, coll, pair, wall, tc, frozen, resting, woken, maxone, updates,
-                eng.total_escapes(), warnings);
-  }
+  for (Bed& b : beds()) all.value(static_cast<long>(run_bed(b)));
   std::printf("replay hash %016" PRIx64 "\n", all.h);
+  Hash asleep;
+  for (Bed& b : sleeping_beds()) asleep.value(static_cast<long>(run_bed(b)));
+  std::printf("replay hash (asleep across steps, engines rebuilt from the history) %016" PRIx64 "\n", asleep.h);
   return 0;
 }
