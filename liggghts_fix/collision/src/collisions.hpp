@@ -35,8 +35,11 @@ inline void EngineD<D>::count_collision(int i) {
   stats.max_collisions_one_particle = std::max<long>(stats.max_collisions_one_particle, e.collisions);
 }
 
+/// A pair collision at time t. j static (resting or capped) has infinite mass (body()); with
+/// `partner_at_rest` (bounce_off_static) only i's records change, but j's last partner (the
+/// re-collision guard), reset at the step's end for a particle asleep through it.
 template <int D>
-inline void EngineD<D>::do_pair(int i, int j, double t) {
+inline void EngineD<D>::do_pair(int i, int j, double t, bool partner_at_rest) {
   Motion<D>& mi = motion_[i];
   Motion<D>& mj = motion_[j];
   const Vec xi = pos(i, t);
@@ -65,13 +68,19 @@ inline void EngineD<D>::do_pair(int i, int j, double t) {
     if (imp.sliding) ++stats.sliding_collisions;
   }
   mi.x0 = xi - mi.v * t;
-  mj.x0 = xj - mj.v * t;
   count_collision(i);
-  count_collision(j);
   mi.last_partner = j;
-  mj.last_partner = i;
-  dynamics_[i].last_collision = dynamics_[j].last_collision = t_abs;
+  dynamics_[i].last_collision = t_abs;
   ++stats.pair_collisions;
+  if (partner_at_rest) {
+    if (on(kept_asleep_[j]) && mj.last_partner == kNoPartner) bounced_.push_back(j);  // (once per slot and step)
+    mj.last_partner = i;
+    return;
+  }
+  mj.x0 = xj - mj.v * t;
+  count_collision(j);
+  mj.last_partner = i;
+  dynamics_[j].last_collision = t_abs;
 }
 
 template <int D>
@@ -105,10 +114,115 @@ inline bool EngineD<D>::slow(int i) const {
          rules_.below_rest_speed(motion_[i].v.squaredNorm());
 }
 
-/// A slow particle hit a static body (wall, or a particle at rest): the impact ends its motion
-/// for the rest of the step (normal and tangential contact velocity both zero, so e = 0 and full
-/// sticking for this one impact); it is a static body itself from now on, until woken. Counted as
-/// a collision of the particle. `partner` is the Motion::last_partner code of the static body.
+/// Whether particle i's net external acceleration (this step's kick / dt) presses it onto a body
+/// along `normal` (from the body to i, any length): a.n < -wake_acceleration |n|
+/// (ContactRules::presses). A particle against a vertical wall, or one the gas carries, is not
+/// pressed and collides as any particle. Without the caller's kicks the force is unknown: every
+/// slow impact on a static body counts as pressing (the rule as it was before the kicks).
+template <int D>
+inline bool EngineD<D>::pressed_onto(int i, const Vec& normal) const {
+  if (!kick_) return true;
+  const double* k = kick_ + 3 * order_.caller_of(i);
+  double kn = 0.0;
+  for (int a = 0; a < D; ++a) kn += k[a] * normal[a];
+  return rules_.presses(kn, normal.norm() * horizon_);
+}
+
+/// The normal from the support of the particle at rest j to j at time t (a wall's inward normal,
+/// or the minimum-image centre difference), false if j has none (capped, or its support is
+/// unknown).
+template <int D>
+inline bool EngineD<D>::support_normal(int j, double t, Vec& normal) const {
+  if (predictions_[j].state != Stillness::resting) return false;  // capped: a static obstacle
+  const int sp = sleep_[j].support;
+  if (sp >= 0) {
+    normal = box_.min_image(Vec(pos(j, t) - pos(sp, t)));
+    return true;
+  }
+  if (sp == kSupportLost || sp > wall_code(0)) return false;
+  normal = box_.wall(-2 - sp).normal;
+  return true;
+}
+
+/// Whether the impact of particle `by` pushes the particle at rest j off the body it rests on:
+/// the impulse on j (along the centre difference from `by` to j) lies within 45 degrees of the
+/// normal from j's support to j. j is then a free body for this impact (woken, momentum
+/// conserved): without this a particle at rest hit from below by a slow one that the gas lifts
+/// would stop it, a ceiling no slow particle could lift (and `by` itself j's support: the two
+/// would rest on each other). An impact across the support normal (a sideways push, which j's
+/// other contacts take in a packing: the engine knows only one support) or one that presses j
+/// onto its support leaves j static. The margin keeps near-perpendicular impacts, whose sign the
+/// geometry of a packing decides by round-off, static: with "any component off the support"
+/// (dot > 0) such a pair rattled elastically (TC) at the per-particle cap in the resting 2D bed
+/// of fix_hardsphere_louge.resting_bed.
+template <int D>
+inline bool EngineD<D>::pushed_off_support(int j, int by, double t) const {
+  Vec normal;
+  if (!support_normal(j, t, normal)) return false;
+  const Vec impact = box_.min_image(Vec(pos(j, t) - pos(by, t)));
+  const double along = impact.dot(normal);
+  return along > 0.0 && 2.0 * along * along > impact.squaredNorm() * normal.squaredNorm();
+}
+
+/// The slow particle i hits the static particle j (resting or capped) at time t (the
+/// resting-contact rule, docs/collision.md section 5): without the caller's kicks it comes to rest
+/// on j (the force is unknown); with them, if its impact pushes j off j's support, j is woken and
+/// both collide as free bodies; else it comes to rest on j if its net force presses it onto j, and
+/// otherwise bounces off j as off a wall (an inelastic collision with the body that j's support
+/// holds: j stays at rest).
+template <int D>
+inline void EngineD<D>::slow_onto_static(int i, int j, double t) {
+  if (kick_) {
+    if (pushed_off_support(j, i, t)) {
+      wake_if_resting(j);
+      do_pair(i, j, t);
+      return;
+    }
+    if (!pressed_onto(i, box_.min_image(Vec(pos(i, t) - pos(j, t))))) {
+      if (caged(i)) {
+        stop_in_cage(i, t);
+        ++stats.pair_collisions;
+        return;
+      }
+      do_pair(i, j, t, /*partner_at_rest=*/true);
+      return;
+    }
+  }
+  come_to_rest(i, j, t);
+  ++stats.pair_collisions;
+}
+
+/// The slow particle i, about to bounce off a static body, bounced off one in its last collision
+/// (a wall, or a particle static now): it rattles in a cage of static bodies none of which its
+/// force presses it onto.
+template <int D>
+inline bool EngineD<D>::caged(int i) const {
+  const int last = motion_[i].last_partner;
+  if (last >= 0) return predictions_[last].state != Stillness::moving;
+  return last <= wall_code(0);
+}
+
+/// Stops the caged particle i at time t for the rest of the step, as the per-particle cap does
+/// (a static obstacle, awake again at the next step: its force does not press it onto anything).
+template <int D>
+inline void EngineD<D>::stop_in_cage(int i, double t) {
+  Motion<D>& mi = motion_[i];
+  const Vec xi = pos(i, t);
+  mi.v = Vec::Zero();
+  mi.x0 = xi;
+  dynamics_[i].spin = Vec3::Zero();
+  predictions_[i].state = Stillness::capped;
+  ++predictions_[i].collisions;
+  ++mi.version;
+  mi.last_partner = kNoPartner;
+  ++stats.caged_particles;
+}
+
+/// A slow particle hit a static body (wall, or a particle at rest) that its net force presses it
+/// onto (pressed_onto, slow_onto_static): the impact ends its motion for the rest of the step (normal and
+/// tangential contact velocity both zero, so e = 0 and full sticking for this one impact); it is a
+/// static body itself from now on, until woken. Counted as a collision of the particle.
+/// `partner` is the Motion::last_partner code of the static body, its support.
 template <int D>
 inline void EngineD<D>::come_to_rest(int i, int partner, double t) {
   count_collision(i);  // before it is static: bumps its version, so its partners re-predict
@@ -121,14 +235,14 @@ inline void EngineD<D>::come_to_rest(int i, int partner, double t) {
   mi.last_partner = partner;
   dynamics_[i].last_collision = time + t;
   ++stats.resting_particles;
+  SleepRecord& z = sleep_[i];
+  z.support = partner;  // (pushed_off_support reads it, with or without sleeping)
   if (sleeping_) {  // what it falls asleep with, if it stays at rest to the end of the step
-    SleepRecord& z = sleep_[i];
     const double* k = kick_ + 3 * order_.caller_of(i);
     for (int a = 0; a < 3; ++a) {
       z.kick[a] = a < D ? k[a] : 0.0;
       z.acceleration[a] = z.kick[a] / horizon_;
     }
-    z.support = partner;
   }
 }
 

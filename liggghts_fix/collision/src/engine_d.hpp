@@ -120,9 +120,15 @@ class EngineD final : public Engine::Impl {
   Material contact_material(const Material& base, int i, int j, double t_abs, double vn);
   Body body(int i) const;
   void count_collision(int i);
-  void do_pair(int i, int j, double t);
+  void do_pair(int i, int j, double t, bool partner_at_rest = false);
   void do_wall(int i, int w, double t);
   bool slow(int i) const;
+  bool pressed_onto(int i, const Vec& normal) const;
+  bool support_normal(int j, double t, Vec& normal) const;
+  bool pushed_off_support(int j, int by, double t) const;
+  void slow_onto_static(int i, int j, double t);
+  bool caged(int i) const;
+  void stop_in_cage(int i, double t);
   void come_to_rest(int i, int partner, double t);
   void wake_if_resting(int i);
   bool stop_if_capped(int i, double t);
@@ -168,6 +174,7 @@ class EngineD final : public Engine::Impl {
   NeighbourLists lists_;
   long updates_since_sort_ = 0;  ///< neighbour-list updates since the last spatial sort
   std::vector<int> moved_;       ///< scratch: particles whose lists are renewed at the step start
+  std::vector<int> bounced_;     ///< particles at rest whose last partner a bounce set in this step
   // sleeping across steps (EngineConfig::sleep, with the caller's kicks)
   bool sleeping_ = false;              ///< this step: particles at rest stay asleep
   const double* kick_ = nullptr;       ///< this step's kicks, in the caller's order

@@ -57,11 +57,9 @@ inline bool EngineD<D>::execute(int i, long events, bool& capped) {
       const bool stopped_j = stop_if_capped(j, t);
       if (!stopped_i && !stopped_j) {  // else re-predict: one partner is static now
         if (predictions_[j].state != Stillness::moving && slow(i)) {
-          come_to_rest(i, j, t);
-          ++stats.pair_collisions;
+          slow_onto_static(i, j, t);
         } else if (predictions_[i].state != Stillness::moving && slow(j)) {
-          come_to_rest(j, i, t);
-          ++stats.pair_collisions;
+          slow_onto_static(j, i, t);
         } else {
           wake_if_resting(i);
           wake_if_resting(j);
@@ -80,8 +78,11 @@ inline bool EngineD<D>::execute(int i, long events, bool& capped) {
         return true;
       }
       if (!stop_if_capped(i, t)) {
-        if (slow(i)) {
+        if (slow(i) && pressed_onto(i, box_.wall(predictions_[i].partner).normal)) {
           come_to_rest(i, wall_code(predictions_[i].partner), t);
+          ++stats.wall_collisions;
+        } else if (slow(i) && caged(i)) {
+          stop_in_cage(i, t);
           ++stats.wall_collisions;
         } else {
           do_wall(i, predictions_[i].partner, t);

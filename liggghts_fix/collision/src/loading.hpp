@@ -190,7 +190,8 @@ inline typename EngineD<D>::LoadResult EngineD<D>::load_particles(const Particle
 /// Slot s (caller index i) was asleep at the end of the last step: it stays asleep (a static body
 /// at rest: kKept) unless (d) the caller gave it a velocity or spin (kWokenAsGiven: it keeps the
 /// caller's), (b) its kick differs from the one of the acceleration it fell asleep with by more than
-/// wake_acceleration dt, or (c) its support, a particle awake at the end of the last step, has moved
+/// wake_acceleration dt, or pulls it off its support (a component along the normal from the
+/// support to it), or (c) its support, a particle awake at the end of the last step, has moved
 /// away farther than rest_velocity dt, or the caller changed its radius or mass (kWokenWithKick: it
 /// gets this step's kick, which the caller left out). Reads the caller's arrays only: the records of
 /// a particle kept asleep stay as they are.
@@ -285,12 +286,22 @@ __attribute__((noinline)) typename EngineD<D>::Sleeper EngineD<D>::keep_asleep(i
     ++stats.woken_by_support;
     return kWokenWithKick;
   }
+  // (b): a contact can only push: a net force that pulls it off its support (a component along
+  // the normal from the support to it) lifts it, however small the change
+  Vec normal = Vec::Zero();  // from the support to the particle
+  if (z.support >= 0) {
+    for (int k = 0; k < D; ++k) normal[k] = p.x[3 * i + k] - p.x[3 * order_.caller_of(z.support) + k];
+    normal = box_.min_image(normal);
+  } else if (z.support <= wall_code(0)) {
+    normal = box_.wall(-2 - z.support).normal;
+  }
+  if (kick.dot(normal) > 0.0) {
+    ++stats.woken_by_force;
+    return kWokenWithKick;
+  }
   if (z.support >= 0 && !on(asleep_[z.support])) {  // (c): an awake support may have moved
     const int sp = z.support;
-    Vec d;
-    for (int k = 0; k < D; ++k) d[k] = p.x[3 * order_.caller_of(sp) + k] - p.x[3 * i + k];
-    d = box_.min_image(d);
-    if (d.norm() - h.radius - motion_[sp].radius > cfg.rest_velocity * dt) {
+    if (normal.norm() - h.radius - motion_[sp].radius > cfg.rest_velocity * dt) {
       ++stats.woken_by_support;
       return kWokenWithKick;
     }
@@ -310,6 +321,8 @@ inline void EngineD<D>::resize(int n) {
   grid_.resize(n);
   calendar_.reserve(n);
   moved_.assign(n, 0);
+  bounced_.clear();
+  bounced_.reserve(n);
   sleep_.assign(n, SleepRecord{});
   asleep_.assign(n, Flag::no);
   kept_asleep_.assign(n, Flag::no);

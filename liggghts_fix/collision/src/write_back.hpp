@@ -123,6 +123,10 @@ inline long EngineD<D>::write_particles(const ParticleArrays& p, double t_end, W
 
 template <int D>
 __attribute__((noinline)) void EngineD<D>::write_back(const ParticleArrays& p, double t_end) {
+  // A particle asleep through the step starts the next one as it fell asleep, without a last
+  // partner (a bounce off it set one: do_pair)
+  for (const int s : bounced_) motion_[s].last_partner = kNoPartner;
+  bounced_.clear();
   WriteSums sums;
   long sleeping = 0;
   if (!sleeping_) {

@@ -67,7 +67,7 @@ def main():
         failures.append("atoms lost or dumps incomplete")
     if moved == 0:
         failures.append("the continued run stores the atoms in the same order: the check proves nothing")
-    if rested < 10 * n:
+    if rested < 5 * n:  # (the rule asks the force since issue 21: the shaking keeps many off their supports)
         failures.append("only %d resting-contact stops: no resting bed" % rested)
     tc = sum(float(line.split()[2]) for line in open(os.path.join(work, "1.rested"))
              if line.strip() and not line.startswith("#"))

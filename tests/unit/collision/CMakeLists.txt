@@ -10,6 +10,8 @@ lecosim_add_gtest(test_collision_order SOURCES test_order.cpp LIBS lecosim_colli
 lecosim_add_gtest(test_collision_history SOURCES test_history.cpp LIBS lecosim_collision LABELS unit)
 # sleeping across steps: at rest without cost, woken by impacts, force changes and lost supports
 lecosim_add_gtest(test_collision_sleeping SOURCES test_sleeping.cpp LIBS lecosim_collision LABELS unit)
+# the resting-contact rule asks the force: pressed onto the body it rests, else it collides
+lecosim_add_gtest(test_collision_resting_contact SOURCES test_resting_contact.cpp LIBS lecosim_collision LABELS unit)
 lecosim_add_gtest(test_collision_bad_input SOURCES test_bad_input.cpp LIBS lecosim_collision LABELS "unit;bad-input")
 lecosim_add_gtest(test_collision_stress SOURCES test_stress.cpp LIBS lecosim_collision LABELS "unit;stress")
 

@@ -72,7 +72,10 @@ struct EngineConfig {
   /// Resting-contact rule (m/s, >= 0; 0 disables): a particle whose centre is slower than
   /// rest_velocity and that collides with a static body (a wall or a particle at rest) comes to
   /// rest (v = w = 0) for the rest of the step and is itself a static body, until a faster impact
-  /// wakes it. The "sleeping particles" of event-driven granular codes (DynamO's
+  /// wakes it. With the caller's kicks only if its net external acceleration (kick / dt) presses
+  /// it onto that body by more than wake_acceleration (else an ordinary collision), and only if
+  /// its impact does not push a particle it hits off that particle's support (else both collide
+  /// as free bodies). The "sleeping particles" of event-driven granular codes (DynamO's
   /// Sleep system, Bannerman et al.); see docs/collision.md, section 5. Default 0.01 m/s = 10 g dt
   /// at the paper's dt = 1e-4 s: it must exceed the velocity change of one step's forces.
   double rest_velocity = 0.01;
@@ -87,7 +90,8 @@ struct EngineConfig {
   bool sleep = true;
   /// Threshold of wake-up (b), m/s^2, > 0 (inf: never by the force). Default 1 m/s^2 ~ g/10: a gas
   /// force that takes a tenth of a particle's weight away, or adds it, wakes it; the noise of
-  /// the forces on a packed bed stays below it.
+  /// the forces on a packed bed stays below it. Also the pressing the resting-contact rule
+  /// requires (inf: any pressing component).
   double wake_acceleration = 1.0;
   /// Per-particle cap, >= 1: a particle with this many collisions in one step is brought to rest
   /// and acts as a static obstacle (infinite mass) for the rest of the step (resting contacts).
@@ -177,6 +181,7 @@ struct StepStats {
   long max_collisions_one_particle = 0;
   long tc_activations = 0;       ///< collisions made elastic by the TC model
   long capped_particles = 0;     ///< particles brought to rest by max_collisions_per_particle
+  long caged_particles = 0;      ///< slow particles stopped for the step between static bodies (section 5)
   long resting_particles = 0;    ///< slow impacts on a static body that brought the particle to rest (rest_velocity)
   long woken_particles = 0;      ///< particles at rest set moving again by a faster impact
   long woken_by_force = 0;       ///< asleep particles woken at the step start: net force changed (or a velocity given)
