@@ -167,9 +167,10 @@ inline bool EngineD<D>::pushed_off_support(int j, int by, double t) const {
 /// The slow particle i hits the static particle j (resting or capped) at time t (the
 /// resting-contact rule, docs/collision.md section 5): without the caller's kicks it comes to rest
 /// on j (the force is unknown); with them, if its impact pushes j off j's support, j is woken and
-/// both collide as free bodies; else it comes to rest on j if its net force presses it onto j, and
-/// otherwise bounces off j as off a wall (an inelastic collision with the body that j's support
-/// holds: j stays at rest).
+/// both collide as free bodies; else it comes to rest on j if its net force presses it onto j and
+/// j is at rest on a support (resting, not stopped by a cap: nothing holds a capped particle, and
+/// a particle asleep on one would hang on it), and otherwise bounces off j as off a wall (an
+/// inelastic collision with a body that stays at rest).
 template <int D>
 inline void EngineD<D>::slow_onto_static(int i, int j, double t) {
   if (kick_) {
@@ -178,7 +179,8 @@ inline void EngineD<D>::slow_onto_static(int i, int j, double t) {
       do_pair(i, j, t);
       return;
     }
-    if (!pressed_onto(i, box_.min_image(Vec(pos(i, t) - pos(j, t))))) {
+    // j stopped by a cap (or in a cage) rests on nothing: i does not come to rest on it
+    if (predictions_[j].state == Stillness::capped || !pressed_onto(i, box_.min_image(Vec(pos(i, t) - pos(j, t))))) {
       if (caged(i)) {
         stop_in_cage(i, t);
         ++stats.pair_collisions;
