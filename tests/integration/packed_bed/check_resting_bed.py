@@ -38,9 +38,10 @@ Runs at 0.8 and 1.25 U_mf:
   momentum equation (the solver before its face-momentum form) or with the Gauss pressure
   gradient alone at the bed's top row.
 
-The hard-sphere fix runs with rest_velocity 0: the resting-contact rule stops a slow sphere that
-hits one at rest, which takes momentum out of a bed whose spheres touch (their forces differ in
-the last digits, so they collide).
+The hard-sphere fix runs with its defaults (rest_velocity 0.01, sleep yes): below U_mf the bed
+sleeps; above it the resting-contact rule must not hold it back (a slow sphere comes to rest only
+on a body its force presses it onto, docs/collision.md section 5; the spheres' forces differ in the
+last digits, so they collide). Before that condition the rule froze 3D beds at their walls.
 
 usage: check_resting_bed.py SOLVER CASE_TEMPLATE WORKDIR
 """
