@@ -40,7 +40,7 @@ const char *const kKeywords =
 enum Output {
   kCollisions = 0, kPairCollisions, kWallCollisions, kMaxOneParticle, kKeTrans, kKeRot,
   kTcActivations, kCapHits, kEscapes, kListUpdates, kStepMs, kCapped, kResting, kWoken, kFixCpuMs,
-  kTotalCollisions, kTotalCapped, kTotalResting, kSleeping, kWokenByForce, kWokenBySupport, kOutputs
+  kTotalCollisions, kTotalCapped, kTotalResting, kSleeping, kWokenByForce, kWokenBySupport, kCaged, kOutputs
 };
 
 /* The engine names its parameters by their place in EngineConfig; the fix's keywords name the
@@ -477,7 +477,7 @@ double FixHardsphereLouge::compute_scalar()
 }
 
 /* ----------------------------------------------------------------------
-   thermo: f_ID[1..21], see docs/fix_hardsphere_louge.md
+   thermo: f_ID[1..22], see docs/fix_hardsphere_louge.md
 ------------------------------------------------------------------------- */
 
 double FixHardsphereLouge::compute_vector(int n)
@@ -505,6 +505,7 @@ double FixHardsphereLouge::compute_vector(int n)
     case kSleeping: return static_cast<double>(s.sleeping_particles);
     case kWokenByForce: return static_cast<double>(s.woken_by_force);
     case kWokenBySupport: return static_cast<double>(s.woken_by_support);
+    case kCaged: return static_cast<double>(s.caged_particles);
     default: return 0.0;
   }
 }
