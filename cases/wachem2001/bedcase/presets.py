@@ -19,8 +19,10 @@ BED_MASS_3D = 0.039            # kg: 39 g, 17,562 spheres of 1.545 mm
 PARTICLES_2D = 3110            # Table 1, strategies A and B
 PARTICLES_C_PAPER = 4080       # Table 1, strategy C as printed (the ideal packing gives 3910)
 
-# Cells across the 8 mm depth of the 3D column by default: 1 for now; the lead sets it by
-# measurement (one against two cells, issue 16 item 3).
+# Cells across the 8 mm depth of the 3D column by default: one (10 x 8 mm cells, 6.5 x 5.2 d_p).
+# Measured on the settled bed at 0.3 m/s: two cells give the same pressure drop (288.5 against
+# 288.4 Pa) at about 1.5 times the gas and exchange cost, and 4 mm cells (2.6 d_p) are below the
+# ~3 d_p where cloud-in-cell averaging alone holds (docs/history.md, 2026-12-17).
 DEFAULT_DEPTH_CELLS_3D = 1
 
 STRATEGIES = ("A", "B", "C", "XuYu", "3D")
