@@ -116,9 +116,15 @@ SETTLE_CASES = [
 
 
 def listing(folder):
+    """The files under the case folder, but not under its runs/: that is where a user's runs and
+    campaigns write (possibly while this test runs); every command here gets --out in the test's
+    work folder, and that it is not created is checked per command."""
     out = set()
-    for root, _, files in os.walk(folder):
-        out |= {os.path.join(root, f) for f in files if "__pycache__" not in root}
+    runs = os.path.join(folder, "runs")
+    for root, dirs, files in os.walk(folder):
+        if root == folder and "runs" in dirs:
+            dirs.remove("runs")
+        out |= {os.path.join(root, f) for f in files if "__pycache__" not in root and not root.startswith(runs + os.sep)}
     return out
 
 
