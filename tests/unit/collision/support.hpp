@@ -1,6 +1,7 @@
 #pragma once
 // Small particle systems for the collision tests.
 #include <cmath>
+#include <cstdint>
 #include <random>
 #include <vector>
 
@@ -109,5 +110,38 @@ inline Domain periodic_box(int dim, double Lx, double Ly, double Lz) {
   for (int k = 0; k < dim; ++k) d.periodic[k] = true;
   return d;
 }
+
+/// Particles with their kicks, history and ids, stepped the way fix hardsphere/louge steps them:
+/// each step's kick (dt times the net acceleration) added to the awake ones' velocities before the
+/// engine runs, every particle's kick given to the engine (sleeping and the force-asking rest rule).
+struct KickedHost {
+  KickedHost(double dt, double radius) : dt(dt), radius(radius) {}
+  double dt, radius;
+  System s;
+  std::vector<double> kick, history;
+  std::vector<std::int64_t> id;
+  void add(const Vec3& x, const Vec3& v = Vec3::Zero()) {
+    s.add(x, v, radius);
+    kick.insert(kick.end(), {0.0, 0.0, 0.0});
+    history.insert(history.end(), kHistoryValues, std::nan(""));
+    id.push_back(static_cast<std::int64_t>(id.size() + 1));
+  }
+  bool asleep(std::size_t i) const { return history[kHistoryValues * i + kHistoryAsleep] == 1.0; }
+  /// Step k with the net acceleration a[i] (m/s^2) on particle i.
+  const StepStats& step(Engine& eng, const std::vector<Vec3>& a, int k) {
+    for (std::size_t i = 0; i < s.n(); ++i) {
+      for (int q = 0; q < 3; ++q) kick[3 * i + q] = a[i][q] * dt;
+      if (!asleep(i))
+        for (int q = 0; q < 3; ++q) s.v[3 * i + q] += kick[3 * i + q];
+    }
+    ParticleArrays p = s.arrays();
+    p.kick = kick.data();
+    p.history = history.data();
+    p.id = id.data();
+    return eng.step(dt, p, k * dt);
+  }
+  /// Step k with the same net acceleration on every particle.
+  const StepStats& step(Engine& eng, const Vec3& a, int k) { return step(eng, std::vector<Vec3>(s.n(), a), k); }
+};
 
 }  // namespace lecosim::collision::test

@@ -23,32 +23,7 @@ namespace {
 
 constexpr double kG = 9.81, kDt = 1e-4, kR = 5e-4;
 
-struct Host {
-  System s;
-  std::vector<double> kick, history;
-  std::vector<std::int64_t> id;
-  void add(const Vec3& x, const Vec3& v = Vec3::Zero()) {
-    s.add(x, v, kR);
-    kick.insert(kick.end(), {0.0, 0.0, 0.0});
-    history.insert(history.end(), kHistoryValues, std::nan(""));
-    id.push_back(static_cast<std::int64_t>(id.size() + 1));
-  }
-  bool asleep(std::size_t i) const { return history[kHistoryValues * i + kHistoryAsleep] == 1.0; }
-  /// One step with the net acceleration a[i] (m/s^2) on particle i.
-  const StepStats& step(Engine& eng, const std::vector<Vec3>& a, int k) {
-    for (std::size_t i = 0; i < s.n(); ++i) {
-      for (int q = 0; q < 3; ++q) kick[3 * i + q] = a[i][q] * kDt;
-      if (!asleep(i))
-        for (int q = 0; q < 3; ++q) s.v[3 * i + q] += kick[3 * i + q];
-    }
-    ParticleArrays p = s.arrays();
-    p.kick = kick.data();
-    p.history = history.data();
-    p.id = id.data();
-    return eng.step(kDt, p, k * kDt);
-  }
-  const StepStats& step(Engine& eng, const Vec3& a, int k) { return step(eng, std::vector<Vec3>(s.n(), a), k); }
-};
+using Host = lecosim::collision::test::KickedHost;
 
 EngineConfig config(int dim, double wall_mu) {
   EngineConfig c;
@@ -72,7 +47,7 @@ TEST(CollisionRestingContact, ASlowSphereAgainstAVerticalWallFallsAlongIt) {
   // from the curve by at most mu (1 + e) v_n m dt.
   const double vn = 0.005, e = 0.9, y0 = 0.01;
   for (const double mu : {0.0, 0.3}) {
-    Host h;
+    Host h(kDt, kR);
     h.add(Vec3(0.01, y0, kR), Vec3(0.0, 0.0, -vn));
     Engine eng(config(3, mu));
     ASSERT_LT(vn, eng.config().rest_velocity);  // slow: the resting-contact rule is asked
@@ -112,7 +87,7 @@ TEST(CollisionRestingContact, ASphereOnTheFloorPushedUpByMoreThanItsWeightLiftsO
   // y(m) = y_0 + m v_1 dt + a dt^2 m (m - 1) / 2. (With the rule regardless of the force it came to
   // rest and, its kick the same every step, slept on the floor for ever.)
   const double v0 = -0.005, e = 0.9, a = 0.5 * kG, y0 = kR;
-  Host h;
+  Host h(kDt, kR);
   h.add(Vec3(0.01, y0, 0.0), Vec3(0.0, v0, 0.0));
   Engine eng(config(2, 0.3));
   const double v1 = -e * (v0 + a * kDt);
@@ -130,7 +105,7 @@ TEST(CollisionRestingContact, PressedByLessThanWakeAccelerationTheSphereBouncesP
   // wake_acceleration (a bed nearly carried by the gas) it bounces, v = -e (v_0 - a dt); with twice
   // it it comes to rest and falls asleep.
   for (const double factor : {0.5, 2.0}) {
-    Host h;
+    Host h(kDt, kR);
     h.add(Vec3(0.01, kR, 0.0), Vec3(0.0, -0.005, 0.0));
     Engine eng(config(2, 0.3));
     const double a = -factor * eng.config().wake_acceleration;
@@ -153,7 +128,7 @@ TEST(CollisionRestingContact, AnAsleepSpherePulledOffItsSupportWakesHoweverSmall
   // floor pressed by any downward acceleration, here 0.3 m/s^2; when the force turns to 0.3 m/s^2
   // upwards (a change that never wakes it), it pulls the sphere off the floor: it wakes and rises
   // with the kick-drift curve y(m) = y_rest + a dt^2 m (m + 1) / 2.
-  Host h;
+  Host h(kDt, kR);
   h.add(Vec3(0.01, kR, 0.0), Vec3(0.0, -0.005, 0.0));
   EngineConfig c = config(2, 0.3);
   c.wake_acceleration = std::numeric_limits<double>::infinity();
@@ -177,7 +152,7 @@ TEST(CollisionRestingContact, ASphereLiftedFromBelowPushesTheAsleepOneAboveOffIt
   // bottom one itself), so the top one is not a static ceiling: it is woken and both move as
   // free bodies. From the step after the wake on, their collisions conserve momentum, so the
   // pair's centre of mass accelerates with the mean force, (1.5 g - g) / 2 = g / 4, and rises.
-  Host h;
+  Host h(kDt, kR);
   h.add(Vec3(0.01, kR, 0.0));
   h.add(Vec3(0.01, 3 * kR, 0.0));
   Engine eng(config(2, 0.3));
@@ -215,7 +190,7 @@ TEST(CollisionRestingContact, ASlowSphereRattlingBetweenTwoWallsIsStoppedForTheS
   // y_0 - g dt t_2. Not asleep: from the next step on it falls freely,
   // y = y_stop - g dt^2 k (k + 1) / 2 after k more steps.
   const double gap = 1e-8, vz = 0.005, e = 0.9, y0 = 0.01;
-  Host h;
+  Host h(kDt, kR);
   h.add(Vec3(0.01, y0, kR), Vec3(0.0, 0.0, vz));
   EngineConfig c = config(3, 0.0);
   c.domain.hi.z() = 2 * kR + gap;

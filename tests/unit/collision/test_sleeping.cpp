@@ -22,32 +22,7 @@ namespace {
 
 constexpr double kG = 9.81, kDt = 1e-4, kR = 5e-4;
 
-/// Particles, their kicks and history, stepped the fix's way.
-struct Host {
-  System s;
-  std::vector<double> kick, history;
-  std::vector<std::int64_t> id;
-  void add(const Vec3& x, const Vec3& v = Vec3::Zero()) {
-    s.add(x, v, kR);
-    kick.insert(kick.end(), {0.0, 0.0, 0.0});
-    history.insert(history.end(), kHistoryValues, std::nan(""));
-    id.push_back(static_cast<std::int64_t>(id.size() + 1));
-  }
-  bool asleep(std::size_t i) const { return history[kHistoryValues * i + kHistoryAsleep] == 1.0; }
-  /// One step with the net acceleration a (m/s^2) on every particle (but `weightless`: none).
-  const StepStats& step(Engine& eng, const Vec3& a, int k, std::size_t weightless = SIZE_MAX) {
-    for (std::size_t i = 0; i < s.n(); ++i) {
-      for (int q = 0; q < 3; ++q) kick[3 * i + q] = i == weightless ? 0.0 : a[q] * kDt;
-      if (!asleep(i))
-        for (int q = 0; q < 3; ++q) s.v[3 * i + q] += kick[3 * i + q];
-    }
-    ParticleArrays p = s.arrays();
-    p.kick = kick.data();
-    p.history = history.data();
-    p.id = id.data();
-    return eng.step(kDt, p, k * kDt);
-  }
-};
+using Host = lecosim::collision::test::KickedHost;
 
 EngineConfig config(double width = 0.02, double height = 0.02, double wall_mu = 0.3) {
   EngineConfig c;
@@ -71,7 +46,7 @@ TEST(CollisionSleeping, AColumnUnderGravityFallsAsleepAndThenCostsNothing) {
   // Eight touching spheres on the floor: in the first step the kick of gravity brings them to rest
   // from the floor up, one collision each; from then on they sleep: no collision, no list renewal,
   // positions to the bit where they came to rest, velocities zero, for 200 steps.
-  Host h;
+  Host h(kDt, kR);
   column(h, 0.01, 8);
   Engine eng(config());
   const StepStats& first = h.step(eng, kGravity, 0);
@@ -96,7 +71,7 @@ TEST(CollisionSleeping, AColumnUnderGravityFallsAsleepAndThenCostsNothing) {
 }
 
 TEST(CollisionSleeping, AChangeOfTheNetForceBelowTheThresholdKeepsTheColumnAsleepAboveItLiftsIt) {
-  Host h;
+  Host h(kDt, kR);
   column(h, 0.01, 6);
   EngineConfig c = config();
   Engine eng(c);
@@ -135,7 +110,7 @@ TEST(CollisionSleeping, AnImpactWakesTheSphereItHitsAndConservesMomentum) {
   // the floor). The two spheres' momentum is that of the shot one; for equal spheres Louge's
   // operator gives v1' = v (1 - e)/2, v2' = v (1 + e)/2 (no tangential impulse head-on). The sphere
   // hit wakes; the four others stay asleep, not a bit moved.
-  Host h;
+  Host h(kDt, kR);
   for (int k = 0; k < 5; ++k) h.add(Vec3(0.01 + 6 * kR * k, kR, 0.0));
   Engine eng(config(0.04, 0.02));
   int k = 0;
@@ -145,7 +120,9 @@ TEST(CollisionSleeping, AnImpactWakesTheSphereItHitsAndConservesMomentum) {
   const double v = 0.5, e = 0.9;
   h.add(Vec3(0.01 - 2 * kR - v * 0.5 * kDt, kR, 0.0), Vec3(v, 0.0, 0.0));  // hits in the middle of the next step
   // the new sphere: the engine rebuilds from scratch with the history (the others stay asleep)
-  const StepStats& st = h.step(eng, kGravity, k++, /*weightless=*/5);
+  std::vector<Vec3> weightless5(h.s.n(), kGravity);
+  weightless5[5] = Vec3::Zero();  // particle 5 weightless
+  const StepStats& st = h.step(eng, weightless5, k++);
   EXPECT_EQ(st.woken_particles, 1);
   EXPECT_EQ(st.pair_collisions, 1);
   const double px = h.s.m[0] * h.s.v[0] + h.s.m[5] * h.s.v[3 * 5];
@@ -165,7 +142,7 @@ TEST(CollisionSleeping, ASphereDroppedOnASleepingBedWakesWhatItHits) {
   // A 2D bed of 40 spheres asleep (four touching rows) and, apart from it, a column of three; a
   // sphere dropped onto the middle of the bed at 1 m/s: the sphere it hits wakes, the impact
   // travels through the bed, the column apart stays asleep (not a bit moved).
-  Host h;
+  Host h(kDt, kR);
   for (int row = 0; row < 4; ++row)
     for (int col = 0; col < 10; ++col) h.add(Vec3(0.002 + 2 * kR * col + (row % 2) * kR, kR + 2 * kR * row * 0.8660254037844386, 0.0));
   column(h, 0.03, 3);  // spheres 40, 41, 42
@@ -195,7 +172,7 @@ TEST(CollisionSleeping, ASupportMovedAwayLetsTheSpheresItCarriedFallFreely) {
   // Once it has gone farther than rest_velocity dt the middle sphere wakes and falls with g: the
   // kick-drift fall y(m) = y_w - g dt^2 m (m + 1) / 2 after m steps awake; the top one wakes once
   // the middle one has moved away, and falls too.
-  Host h;
+  Host h(kDt, kR);
   column(h, 0.01, 3);
   EngineConfig c = config(0.02, 0.02, 0.0);
   c.particle.mu = 0.0;  // the bottom sphere slides out from under the middle one without friction
