@@ -86,14 +86,8 @@ reconstructPar > log.reconstructPar 2>&1
 
 
 def mpi_environment():
-    """As scripts/lib.sh mpi_env: mpirun as root (CI), local transports only."""
-    if os.geteuid() == 0:
-        os.environ["OMPI_ALLOW_RUN_AS_ROOT"] = "1"
-        os.environ["OMPI_ALLOW_RUN_AS_ROOT_CONFIRM"] = "1"
-    os.environ.setdefault("OMPI_MCA_btl", "self,vader,tcp")
-    os.environ.setdefault("OMPI_MCA_btl_vader_single_copy_mechanism", "none")
-    os.environ.setdefault("OMPI_MCA_rmaps_base_oversubscribe", "1")
-    os.environ.setdefault("OMPI_MCA_hwloc_base_binding_policy", "none")
+    """foamcase's, with Debian's system Open MPI first on the library path."""
+    foamcase.mpi_environment()
     os.environ["LD_LIBRARY_PATH"] = "/usr/lib/openmpi-system" + (":" + os.environ["LD_LIBRARY_PATH"] if os.environ.get("LD_LIBRARY_PATH") else "")
 
 

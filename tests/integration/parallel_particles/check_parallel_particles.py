@@ -80,17 +80,6 @@ def run(args, cwd=None, expect_ok=True, log=None):
     return p
 
 
-def mpi_environment():
-    """As scripts/lib.sh mpi_env: mpirun as root (CI), local transports only."""
-    if os.geteuid() == 0:
-        os.environ["OMPI_ALLOW_RUN_AS_ROOT"] = "1"
-        os.environ["OMPI_ALLOW_RUN_AS_ROOT_CONFIRM"] = "1"
-    os.environ.setdefault("OMPI_MCA_btl", "self,vader,tcp")
-    os.environ.setdefault("OMPI_MCA_btl_vader_single_copy_mechanism", "none")
-    os.environ.setdefault("OMPI_MCA_rmaps_base_oversubscribe", "1")
-    os.environ.setdefault("OMPI_MCA_hwloc_base_binding_policy", "none")
-
-
 def header(cls, obj):
     return "FoamFile { version 2.0; format ascii; class %s; object %s; }\n" % (cls, obj)
 
@@ -221,7 +210,7 @@ def main():
     run_script, work = sys.argv[1:3]
     shutil.rmtree(work, ignore_errors=True)
     os.makedirs(work)
-    mpi_environment()
+    foamcase.mpi_environment()
     failures = []
 
     base = os.path.join(work, "run-np2")
