@@ -119,11 +119,13 @@ void Foam::distributedExchange::computeGasFraction
     {
         FatalErrorInFunction << e.what() << exit(FatalError);
     }
-    const std::vector<double> none;  // what the other ranks pass as the master's field
     distribute
     (
-        exchange_ ? exchange_->gasFraction()
-      : blockExchange_ ? blockExchange_->gasFraction() : none,
+        activeField
+        (
+            &lecosim::coupler::Exchange::gasFraction,
+            &lecosim::coupler::BlockExchange::gasFraction
+        ),
         gasFraction
     );
 }
@@ -175,20 +177,38 @@ const double* Foam::distributedExchange::computeForces
         }
     }
 
-    const std::vector<double> none;  // what the other ranks pass as the master's field
     distribute
     (
-        exchange_ ? exchange_->implicitCoefficient()
-      : blockExchange_ ? blockExchange_->implicitCoefficient() : none,
+        activeField
+        (
+            &lecosim::coupler::Exchange::implicitCoefficient,
+            &lecosim::coupler::BlockExchange::implicitCoefficient
+        ),
         implicitCoefficient
     );
     distribute
     (
-        exchange_ ? exchange_->explicitSource()
-      : blockExchange_ ? blockExchange_->explicitSource() : none,
+        activeField
+        (
+            &lecosim::coupler::Exchange::explicitSource,
+            &lecosim::coupler::BlockExchange::explicitSource
+        ),
         explicitSource
     );
     return force;
+}
+
+
+const std::vector<double>& Foam::distributedExchange::activeField
+(
+    const std::vector<double>& (lecosim::coupler::Exchange::*wholeGrid)() const,
+    const std::vector<double>& (lecosim::coupler::BlockExchange::*slab)() const
+) const
+{
+    static const std::vector<double> none;  // what the other ranks pass as the master's field
+    if (exchange_) return ((*exchange_).*wholeGrid)();
+    if (blockExchange_) return ((*blockExchange_).*slab)();
+    return none;
 }
 
 

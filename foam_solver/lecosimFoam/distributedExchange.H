@@ -64,6 +64,14 @@ class distributedExchange
     template<class Type>
     void distribute(const std::vector<double>& result, UList<Type>& local) const;
 
+    //- A field of the exchange that runs here: `wholeGrid` of the Exchange, `slab` of the
+    //  BlockExchange; empty where none runs (the master's field, as the other ranks see it)
+    const std::vector<double>& activeField
+    (
+        const std::vector<double>& (lecosim::coupler::Exchange::*wholeGrid)() const,
+        const std::vector<double>& (lecosim::coupler::BlockExchange::*slab)() const
+    ) const;
+
 public:
 
     //- Collective. slabs: a BlockExchange on every rank; else an Exchange on the rank
