@@ -35,7 +35,6 @@ usage: check_parallel.py RUN_SCRIPT WORKDIR
 """
 import os
 import shutil
-import subprocess
 import sys
 
 import numpy as np
@@ -52,11 +51,7 @@ ROWS = 50       # gas cells along the column with the default --cells 9
 
 
 def run(args, expect_ok=True):
-    p = subprocess.run(args, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True)
-    if expect_ok and p.returncode != 0:
-        print(p.stdout[-3000:])
-        raise SystemExit("FAILED: %s exited with %d" % (" ".join(args), p.returncode))
-    return p
+    return foamcase.run_captured(args, expect_ok=expect_ok)
 
 
 def bed(case):
@@ -114,8 +109,7 @@ def gas_alone_on_two_ranks(work):
     direct = os.path.join(work, "channel-np2-sparseCholesky")
     foamcase.copy_case(os.path.join(channel, "case"), direct, {"@P_SOLVER@": "sparseCholesky"})
     foamcase.run(["blockMesh"], direct, "log.blockMesh")
-    p = subprocess.run([wrapper], cwd=direct, env=foamcase.openfoam_env(), stdout=subprocess.PIPE,
-                       stderr=subprocess.STDOUT, universal_newlines=True)
+    p = foamcase.run_captured([wrapper], cwd=direct, expect_ok=False, env=foamcase.openfoam_env())
     wanted = "cannot take the coupled boundary procBoundary0to1"
     ok = p.returncode != 0 and wanted in p.stdout and "Use solver PCG" in p.stdout
     print("%-4s sparseCholesky on two ranks refused: %s" % ("ok" if ok else "FAIL", wanted))

@@ -43,7 +43,6 @@ usage: check_parallel_particles.py RUN_SCRIPT WORKDIR
 import os
 import re
 import shutil
-import subprocess
 import sys
 
 import numpy as np
@@ -69,15 +68,7 @@ REL_SUM = 1e-13          # the solids volume over all cells
 
 
 def run(args, cwd=None, expect_ok=True, log=None):
-    p = subprocess.run(args, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True,
-                       env=foamcase.openfoam_env())
-    if log:
-        with open(os.path.join(cwd, log), "w") as f:
-            f.write(p.stdout)
-    if expect_ok and p.returncode != 0:
-        print(p.stdout[-3000:])
-        raise SystemExit("FAILED: %s exited with %d" % (" ".join(args), p.returncode))
-    return p
+    return foamcase.run_captured(args, cwd=cwd, expect_ok=expect_ok, log=log, env=foamcase.openfoam_env())
 
 
 def header(cls, obj):

@@ -97,6 +97,20 @@ def run(cmd, cwd, log):
         raise RuntimeError("%s failed with exit code %d; end of %s:\n%s" % (" ".join(cmd), rc, log, tail))
 
 
+def run_captured(args, cwd=None, expect_ok=True, log=None, env=None):
+    """Runs args (env: default this process's), its output captured and written to cwd/log when
+    given; exits naming the command and showing the output's tail when it fails and expect_ok."""
+    p = subprocess.run(args, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True,
+                       env=env)
+    if log:
+        with open(os.path.join(cwd, log), "w") as f:
+            f.write(p.stdout)
+    if expect_ok and p.returncode != 0:
+        print(p.stdout[-3000:])
+        raise SystemExit("FAILED: %s exited with %d" % (" ".join(args), p.returncode))
+    return p
+
+
 def finish(failures, success):
     """Exit code of a check script: prints the failures, or the success message when there are none."""
     if failures:
