@@ -129,6 +129,9 @@ OPTIONS = [
            "mu of particle-wall collisions of the hard-sphere fix", "--friction", settle=True),
     Option("--rest-velocity", Range("a resting-contact speed", 0, 1, "m/s"), 0.01,
            "resting-contact speed of the hard-sphere fix [m/s]; 0 turns the rule off", settle=True),
+    Option("--wake-acceleration", Range("a wake-up acceleration", 0, 1e3, "m/s^2", low_open=True), 1.0,
+           "wake_acceleration of the hard-sphere fix [m/s^2]: a particle comes to rest only where its net acceleration "
+           "presses it onto its support by more than this, and wakes when that acceleration changes by more"),
     Option("--tangential-restitution", Range("a tangential restitution", 0, 1), 0.33,
            "xi of particle-particle and particle-wall collisions of the hard-sphere fix (the paper gives none)"),
     Option("--tc-duration", Range("a TC-model contact duration", 0, 1e-2, "s"), 1e-5,

@@ -39,7 +39,7 @@ def record(s, decomposition):
         "smoothing_length": s.smoothing_length if s.smoothing_length is not None else "solver default",
         "coupling": s.coupling if s.coupling is not None else "solver default",
         "restitution": s.restitution, "friction": s.friction, "wall_friction": s.wall_friction,
-        "stiffness": s.stiffness, "rest_velocity": s.rest_velocity,
+        "stiffness": s.stiffness, "rest_velocity": s.rest_velocity, "wake_acceleration": s.wake_acceleration,
         "tangential_restitution": s.tangential_restitution, "tc_duration": s.tc_duration,
         "pressure_gradient_force": s.pressure_gradient_force, "shear_force": s.shear_force,
         "momentum_predictor": s.momentum_predictor or "off", "pressure_solver": s.pressure_solver or "auto",
