@@ -48,6 +48,7 @@ def cases(work):
         (["--dt", "0"], ["--dt '0'", "(0, 0.01] s"]),
         (["--restitution", "1.5"], ["--restitution '1.5'", "[0, 1]"]),
         (["--friction", "-0.3"], ["--friction '-0.3'", "[0, 10]"]),
+        (["--wake-acceleration", "0"], ["--wake-acceleration '0'", "(0, 1000] m/s^2"]),
         (["--np", "0"], ["--np '0'", ">= 1"]),
         (["--np", "two"], ["--np 'two'", ">= 1"]),
         (["--cells", "4.5"], ["--cells '4.5'", "[1, 10000]"]),
