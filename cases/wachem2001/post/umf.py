@@ -231,7 +231,9 @@ def analyse(sweep):
            "umf": iv.t_interval(umfs), "strategy": record["strategy"], "dimension": int(record.get("dimension") or 2),
            "particles": int(record["particles"]),
            "coupling": "conservative" if record.get("coupling") in (None, "solver default") else record["coupling"],
-           "time": float(record["end_time"]), "commit": record.get("git_commit")}
+           "time": float(record["end_time"]), "commit": record.get("git_commit"),
+           # the resting-contact rule of the runs (run.json; wake_acceleration recorded since c24e2cf)
+           "rest_velocity": record.get("rest_velocity"), "wake_acceleration": record.get("wake_acceleration")}
     eps, phi, dy, weight, head, rho_g, mu_g, d = packed_bed(slowest)
     check = uniform_bed_umf(0.475, rho_g, mu_g, d)
     if abs(check - WEN_YU_UMF_0475) > 0.005 and abs(d - 1.545e-3) < 1e-9 and abs(rho_g - 1.28) < 1e-9:
@@ -333,6 +335,11 @@ def page(analyses, out, json_path):
         name = "%s.png" % a["name"]
         figure(a, os.path.join(folder, name))
         L += ["## %s (%s)" % (model_name(a), a["name"]), "", "![%s](%s/%s)" % (a["name"], rel, name), ""]
+        if a.get("rest_velocity") is not None:
+            wake = a.get("wake_acceleration")
+            L += ["The resting-contact rule of the hard-sphere fix in these runs: rest_velocity %g m/s, "
+                  "wake_acceleration %s m/s^2." % (a["rest_velocity"], "%g" % wake if wake is not None
+                                                   else "1 (the fix's default; not recorded)"), ""]
         Us = sorted({U for c in a["curves"].values() for U in c["U"]})
         header = ["seed"] + ["%.2f" % U for U in Us] + ["U_mf [m/s]"]
         body = []
