@@ -11,7 +11,6 @@ import math
 THERMO_EVERY = 10000
 XI = 0.33             # tangential restitution of the hard-sphere fix (the paper gives none; docs/fix_hardsphere_louge.md)
 TC_DURATION = 1e-5    # s, the fix's TC model (its default; docs/fix_hardsphere_louge.md)
-WAKE_ACCELERATION = 1.0  # m/s^2, the fix's wake_acceleration (its default; docs/fix_hardsphere_louge.md)
 POISSON = 0.33
 REFERENCE_DIAMETER = 1.545e-3
 
@@ -56,7 +55,9 @@ def collision_lines(s, dimension, timestep, stats_file, stiffness=None):
     e, mu = fmt(s.restitution), fmt(s.friction)
     # run options --tangential-restitution and --tc-duration (the settling uses the defaults)
     xi, tc = fmt(getattr(s, "tangential_restitution", XI)), fmt(getattr(s, "tc_duration", TC_DURATION))
-    wake = fmt(getattr(s, "wake_acceleration", WAKE_ACCELERATION))  # run option --wake-acceleration
+    # run option --wake-acceleration (the settling leaves the fix its own default)
+    wake = getattr(s, "wake_acceleration", None)
+    wake_keyword = " wake_acceleration %s" % fmt(wake) if wake is not None else ""
     if s.collisions == "hardsphere":
         faces = "all six box faces (front and back included)" if dimension == 3 else "the four box faces of x and y"
         lines = ["# lecosim's hard-sphere collisions (fix hardsphere/louge, the paper's model): e = %s, mu = %s" % (e, mu),
@@ -73,8 +74,8 @@ def collision_lines(s, dimension, timestep, stats_file, stiffness=None):
                  "# if its net acceleration presses it onto what it hits by more than wake_acceleration, which also",
                  "# wakes it when that acceleration changes by more (run option --wake-acceleration).",
                  "timestep      %s" % fmt(timestep),
-                 "fix           integr all hardsphere/louge e %s mu %s xi %s wall_e %s wall_mu %s wall_xi %s rest_velocity %s tc %s "
-                 "wake_acceleration %s" % (e, mu, xi, e, fmt(s.wall_friction), xi, fmt(s.rest_velocity), tc, wake),
+                 "fix           integr all hardsphere/louge e %s mu %s xi %s wall_e %s wall_mu %s wall_xi %s rest_velocity %s tc %s%s"
+                 % (e, mu, xi, e, fmt(s.wall_friction), xi, fmt(s.rest_velocity), tc, wake_keyword),
                  "# The collision statistics, averaged over blocks of 100 steps (docs/fix_hardsphere_louge.md, outputs):",
                  "# collisions per step, the most collisions of one particle, steps cut by the total cap and",
                  "# particles found behind a wall (both cumulative), particles brought to rest by the per-particle cap.",

@@ -178,8 +178,8 @@ def resolve(values, raw, flags):
     s = resolve_bed(values)
     get = lambda key: values[key] if key in values else BY_DEST[key].default  # noqa: E731
     for key in ("U", "seed", "cells", "drag", "averaging", "pressure_gradient_force", "shear_force", "collisions",
-                "restitution", "friction", "rest_velocity", "wake_acceleration", "tangential_restitution", "tc_duration", "stiffness", "time",
-                "dt", "np", "bed"):
+                "restitution", "friction", "rest_velocity", "wake_acceleration", "tangential_restitution", "tc_duration",
+                "stiffness", "time", "dt", "np", "bed"):
         setattr(s, key, get(key))
     s.U_text = str(raw.get("U", BY_DEST["U"].default))
     s.continue_run, s.post = flags["continue"], not flags["no_post"]
