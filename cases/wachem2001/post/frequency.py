@@ -30,6 +30,10 @@ DISCUSSION_FILE = os.path.join(HERE, "frequency_discussion.md")
 DISCUSSION_3D = os.path.join(HERE, "sensitivity_3d_discussion.md")
 STUDIED = ("pressure_frequency_45mm", "pressure_peak_width_45mm", "bed_height_mean", "pressure_std_45mm",
            "bed_height_std", "pressure_drop")
+# the statistics of the table, the summary and the figures, with their names in the summary
+SHOWN = {"pressure_frequency_45mm": "the dominant frequency", "pressure_peak_width_45mm": "the peak width",
+         "bed_height_mean": "the bed height", "pressure_std_45mm": "the pressure std",
+         "pressure_drop": "the pressure drop"}
 
 
 def driver():
@@ -107,10 +111,10 @@ def write(runs_dir, out, column="2D"):
     for name, factor, _, bed, what in points:
         x = stats.get(name)
         if x is None:
-            rows.append([name, factor, "not run"] + [""] * 5)
+            rows.append([name, factor, "not run"] + [""] * (len(SHOWN) + 1))
             continue
         row = [name, factor, str(len(groups[name]))]
-        for s in ("pressure_frequency_45mm", "pressure_peak_width_45mm", "bed_height_mean", "pressure_std_45mm"):
+        for s in SHOWN:
             spec = {"m": "%.4f", "Pa": "%.1f"}.get(ensemble.BY_NAME[s].unit, "%.2f")
             c = iv.text(x[s], spec)
             if ref is not None and name != "reference":
@@ -128,10 +132,10 @@ def write(runs_dir, out, column="2D"):
         rows.append(row)
     L += table(["point", "factor", "seeds", "dominant frequency [Hz]; minus the reference's",
                 "peak FWHM [Hz]; minus the reference's", "bed height (cells) [m]; minus the reference's",
-                "pressure std at 45 mm [Pa]; minus the reference's", "settled beds: area fraction / packed height"], rows)
+                "pressure std at 45 mm [Pa]; minus the reference's", "pressure drop [Pa]; minus the reference's",
+                "settled beds: area fraction / packed height"], rows)
     L += ["", "## Which factors move what, beyond the seed interval", ""]
-    for s, label in (("pressure_frequency_45mm", "the dominant frequency"), ("pressure_peak_width_45mm", "the peak width"),
-                     ("bed_height_mean", "the bed height"), ("pressure_std_45mm", "the pressure std")):
+    for s, label in SHOWN.items():
         L.append("* %s: %s." % (label[0].upper() + label[1:], "; ".join(moved[s]) if moved[s] else
                                 "no factor (every difference lies within its interval)"))
     rows = []
@@ -152,7 +156,7 @@ def write(runs_dir, out, column="2D"):
         L += table(["point", "single 3 s run [Hz]", "with seeds [Hz]", "the single run's value", "differs from the reference"], rows)
     L += ["", "## Figures", ""]
     order = [p[0] for p in points if p[0] in stats]
-    for s in ("pressure_frequency_45mm", "pressure_peak_width_45mm", "bed_height_mean", "pressure_std_45mm"):
+    for s in SHOWN:
         name = rf.factor_figure(folder, "%s.png" % s, [(p, stats[p][s]) for p in order], s, written,
                                 reference=(ref or {}).get(s))
         L += ["![%s](%s/%s)" % (s, rel, name), ""]
