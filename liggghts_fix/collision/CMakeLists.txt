@@ -4,7 +4,8 @@
 add_library(lecosim_collision STATIC
   src/louge.cpp
   src/config.cpp
-  src/engine.cpp)
+  src/engine.cpp
+  src/boundary_consistency.cpp)
 add_library(lecosim::collision ALIAS lecosim_collision)
 target_include_directories(lecosim_collision PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(lecosim_collision PUBLIC Eigen3::Eigen lecosim::coupler)

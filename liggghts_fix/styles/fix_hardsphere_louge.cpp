@@ -22,6 +22,7 @@
 #include "group.h"
 #include "memory.h"
 #include "modify.h"
+#include "neighbor.h"
 #include "update.h"
 #include "lecosim/collision/error.hpp"
 #include "lecosim/coupler/clock.hpp"
@@ -35,12 +36,16 @@ namespace {
 const char *const kKeywords =
     "e, mu, xi, wall_e, wall_mu, wall_xi, tc, tc_velocity, rest_velocity, sleep (yes|no), wake_acceleration, "
     "skin, max_collisions, max_events, "
-    "overlap (error|allow), overlap_tolerance, sort_interval, scheduler (queue|reference), plane (px py pz nx ny nz)";
+    "overlap (error|allow), overlap_tolerance, sort_interval, scheduler (queue|reference), parallel (serial|ghosts), "
+    "plane (px py pz nx ny nz)";
 
 enum Output {
   kCollisions = 0, kPairCollisions, kWallCollisions, kMaxOneParticle, kKeTrans, kKeRot,
   kTcActivations, kCapHits, kEscapes, kListUpdates, kStepMs, kCapped, kResting, kWoken, kFixCpuMs,
-  kTotalCollisions, kTotalCapped, kTotalResting, kSleeping, kWokenByForce, kWokenBySupport, kCaged, kOutputs
+  kTotalCollisions, kTotalCapped, kTotalResting, kSleeping, kWokenByForce, kWokenBySupport, kCaged,
+  // parallel ghosts (0 in serial): the last step's cross-boundary collisions, and the run's
+  kBoundaryCollisions, kOneSided, kDisagreeing, kMaxTimeDifference, kMaxImpulseDifference,
+  kTotalBoundary, kTotalMismatched, kImbalancePx, kImbalancePy, kImbalancePz, kImbalanceEnergy, kOutputs
 };
 
 /* The engine names its parameters by their place in EngineConfig; the fix's keywords name the
@@ -117,6 +122,11 @@ FixHardsphereLouge::FixHardsphereLouge(LAMMPS *lmp, int narg, char **arg) :
       else if (strcmp(val, "no") == 0) config.sleep = false;
       else error->all(FLERR, (std::string("Fix hardsphere/louge sleep = ") + val +
                               " is invalid: must be yes or no").c_str());
+    } else if (strcmp(key, "parallel") == 0) {
+      if (strcmp(val, "serial") == 0) parallel_ghosts = false;
+      else if (strcmp(val, "ghosts") == 0) parallel_ghosts = true;
+      else error->all(FLERR, (std::string("Fix hardsphere/louge parallel = ") + val +
+                              " is invalid: must be serial or ghosts").c_str());
     } else if (strcmp(key, "scheduler") == 0) {
       if (strcmp(val, "queue") == 0) config.scheduler = col::Scheduler::EventQueue;
       else if (strcmp(val, "reference") == 0) config.scheduler = col::Scheduler::RecomputeAll;
@@ -136,6 +146,7 @@ FixHardsphereLouge::FixHardsphereLouge(LAMMPS *lmp, int narg, char **arg) :
     }
     iarg += 1 + nvalues;
   }
+  if (parallel_ghosts) comm_forward = kCommValues;
   // Walls given here carry the wall_* parameters.
   for (col::Plane &p : config.planes) p.material = config.wall;
   config.warn = [this](const std::string &msg) { warnings.push_back(msg); };
@@ -205,11 +216,22 @@ void FixHardsphereLouge::init()
   if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->density_flag)
     error->all(FLERR, "Fix hardsphere/louge requires per-atom radius, density, rmass and omega "
                       "(atom_style granular or sphere)");
-  if (comm->nprocs > 1) {
+  if (comm->nprocs > 1 && !parallel_ghosts) {
     std::string msg = "Fix hardsphere/louge runs on one MPI process only (this run has " +
                       std::to_string(comm->nprocs) +
-                      "): events across processes are not implemented yet; run serially";
+                      ") unless parallel ghosts is given: the first stage of the parallel scheme, not exact "
+                      "(docs/parallel_collisions.md); or run serially";
     error->all(FLERR, msg.c_str());
+  }
+  if (parallel_ghosts) {
+    // each atom moves at most skin/2 between two ghost updates only if LIGGGHTS checks every step
+    if (neighbor->every != 1 || neighbor->delay != 0 || !neighbor->dist_check) {
+      std::string msg = "Fix hardsphere/louge parallel ghosts needs neigh_modify delay 0 every 1 check yes "
+                        "(this run has delay " + std::to_string(neighbor->delay) + " every " +
+                        std::to_string(neighbor->every) + " check " + (neighbor->dist_check ? "yes" : "no") +
+                        "): the ghosts must hold every atom an owned atom can reach in a step";
+      error->all(FLERR, msg.c_str());
+    }
   }
   if (domain->triclinic) error->all(FLERR, "Fix hardsphere/louge requires an orthogonal box (not triclinic)");
   check_integrators();
@@ -305,7 +327,9 @@ void FixHardsphereLouge::build_engine()
   // A new engine at every init() (every run, write_restart, ...): it continues from the atoms'
   // history and the last engine's (or the restart file's) global history, so no trajectory changes.
   if (engine) global = engine->global_history();
-  engine.reset(new col::Engine(engine_config()));
+  const col::EngineConfig cfg = engine_config();
+  serial_domain = cfg.domain;
+  engine.reset(new col::Engine(cfg));
   engine->resume(global);
 }
 
@@ -316,16 +340,17 @@ void FixHardsphereLouge::initial_integrate(int /*vflag*/)
   const double cpu_start = lecosim::coupler::threadCpuSeconds();
   double **x = atom->x;
   double **v = atom->v;
-  double **f = atom->f;
   double **omega = atom->omega;
-  double **torque = atom->torque_flag ? atom->torque : NULL;
   const double *radius = atom->radius;
-  const double *rmass = atom->rmass;
   const double *density = atom->density;
   const int *mask = atom->mask;
   const int nlocal = atom->nlocal;
   const double dt = update->dt;
-  const int dim = domain->dimension;
+  if (parallel_ghosts) {
+    parallel_step(dt, step_start_time());
+    step_cpu_ms = 1e3 * (lecosim::coupler::threadCpuSeconds() - cpu_start);
+    return;
+  }
 
   // the group's atoms, collected without a branch per atom
   index.resize(nlocal);
@@ -360,25 +385,7 @@ void FixHardsphereLouge::initial_integrate(int /*vflag*/)
     // produce forces consistent with rmass (also in 2D, where rmass is a disk mass). The engine
     // gets every atom's kick; only the awake ones get it here (an asleep atom stays at rest unless
     // the engine wakes it: docs/fix_hardsphere_louge.md, sleeping).
-    const double dtm = dt / rmass[i];
-    const double *fi = f[i];
-    double *ki = &kbuf[3 * a];
-    ki[0] = dtm * fi[0];
-    ki[1] = dtm * fi[1];
-    ki[2] = dim == 3 ? dtm * fi[2] : 0.0;
-    const bool awake = history[i][col::kHistoryAsleep] != 1.0;
-    if (awake) {
-      double *vi = v[i];
-      vi[0] += ki[0];
-      vi[1] += ki[1];
-      if (dim == 3) vi[2] += ki[2];
-    }
-    if (torque && awake) {
-      const double dti = dt / (0.4 * rmass[i] * radius[i] * radius[i]);
-      if (dim == 2) omega[i][2] += dti * torque[i][2];
-      else
-        for (int k = 0; k < 3; k++) omega[i][k] += dti * torque[i][k];
-    }
+    kick_atom(i, dt, &kbuf[3 * a]);
     if (!direct) {
       for (int k = 0; k < 3; k++) {
         xbuf[3 * a + k] = x[i][k];
@@ -450,6 +457,41 @@ void FixHardsphereLouge::initial_integrate(int /*vflag*/)
 }
 
 /* ----------------------------------------------------------------------
+   The force kick of atom i, in LIGGGHTS' convention a = f / rmass: fix gravity and fix couple/gas
+   produce forces consistent with rmass (also in 2D, where rmass is a disk mass). The engine gets
+   every atom's kick ki; only the awake ones get it here (an asleep atom stays at rest unless the
+   engine wakes it: docs/fix_hardsphere_louge.md, sleeping).
+------------------------------------------------------------------------- */
+
+void FixHardsphereLouge::kick_atom(int i, double dt, double *ki)
+{
+  double **v = atom->v;
+  double **omega = atom->omega;
+  double **torque = atom->torque_flag ? atom->torque : NULL;
+  const double *radius = atom->radius;
+  const double *rmass = atom->rmass;
+  const int dim = domain->dimension;
+  const double dtm = dt / rmass[i];
+  const double *fi = atom->f[i];
+  ki[0] = dtm * fi[0];
+  ki[1] = dtm * fi[1];
+  ki[2] = dim == 3 ? dtm * fi[2] : 0.0;
+  const bool awake = history[i][col::kHistoryAsleep] != 1.0;
+  if (awake) {
+    double *vi = v[i];
+    vi[0] += ki[0];
+    vi[1] += ki[1];
+    if (dim == 3) vi[2] += ki[2];
+  }
+  if (torque && awake) {
+    const double dti = dt / (0.4 * rmass[i] * radius[i] * radius[i]);
+    if (dim == 2) omega[i][2] += dti * torque[i][2];
+    else
+      for (int k = 0; k < 3; k++) omega[i][k] += dti * torque[i][k];
+  }
+}
+
+/* ----------------------------------------------------------------------
    The simulation time at the start of this step (ntimestep counts it already): the anchor's time
    plus the steps since, times dt (a change of dt moves the anchor). The TC model compares it with
    the atoms' last-collision times, so a continued run must see the uninterrupted run's times to the
@@ -477,7 +519,7 @@ double FixHardsphereLouge::compute_scalar()
 }
 
 /* ----------------------------------------------------------------------
-   thermo: f_ID[1..22], see docs/fix_hardsphere_louge.md
+   thermo: f_ID[1..33], see docs/fix_hardsphere_louge.md
 ------------------------------------------------------------------------- */
 
 double FixHardsphereLouge::compute_vector(int n)
@@ -506,6 +548,17 @@ double FixHardsphereLouge::compute_vector(int n)
     case kWokenByForce: return static_cast<double>(s.woken_by_force);
     case kWokenBySupport: return static_cast<double>(s.woken_by_support);
     case kCaged: return static_cast<double>(s.caged_particles);
+    case kBoundaryCollisions: return boundary.collisions;
+    case kOneSided: return boundary.one_sided;
+    case kDisagreeing: return boundary.disagreeing;
+    case kMaxTimeDifference: return boundary.max_time_difference;
+    case kMaxImpulseDifference: return boundary.max_impulse_difference;
+    case kTotalBoundary: return boundary.total_collisions;
+    case kTotalMismatched: return boundary.total_mismatched;
+    case kImbalancePx: return boundary.momentum[0];
+    case kImbalancePy: return boundary.momentum[1];
+    case kImbalancePz: return boundary.momentum[2];
+    case kImbalanceEnergy: return boundary.energy;
     default: return 0.0;
   }
 }

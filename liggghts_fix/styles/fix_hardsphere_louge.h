@@ -60,6 +60,10 @@ class FixHardsphereLouge : public Fix {
   // global restart data: the engine's GlobalHistory, the cumulative outputs and the clock
   void write_restart(FILE *);
   void restart(char *);
+  // parallel (keyword parallel ghosts): the ghosts' velocities, spins, history, kicks, masses,
+  // periodic images and owners, sent after the kick (fix_hardsphere_louge_parallel.cpp)
+  int pack_comm(int, int *, double *, int, int *);
+  void unpack_comm(int, int, double *);
 
  private:
   lecosim::collision::EngineConfig config;   // the engine's defaults and the keywords; the box from LIGGGHTS
@@ -84,6 +88,31 @@ class FixHardsphereLouge : public Fix {
   std::vector<std::int64_t> idbuf;           // atom IDs: the engine's tie-break key
   std::vector<std::string> warnings;         // collected from the engine during a step
   double step_cpu_ms = 0.0;                   // CPU time of the last initial_integrate (output 15)
+
+  // ---- parallel: the first, non-iterated stage of docs/parallel_collisions.md
+  // (fix_hardsphere_louge_parallel.cpp): the engine runs on the owned atoms and LIGGGHTS' ghosts
+  // in a non-periodic box around the subdomain; only the owned atoms are written back.
+  bool parallel_ghosts = false;              // keyword parallel: serial (default) or ghosts
+  static const int kCommValues = 23;         // per ghost: v 3, omega 3, history 9, kick 3, mass, image 3, owner
+  std::vector<double> peratom_extra;         // per local+ghost atom: kick 3, mass, image 3, owner (kExtra)
+  std::vector<std::uint8_t> ghostbuf;        // per engine particle: 1 for a ghost
+  std::vector<int> ownerbuf;                 // per engine particle: the owner's rank
+  lecosim::collision::Domain serial_domain;  // the global box (engine_config()): wall numbers in the history
+  struct BoundaryTotals {                    // outputs 23-31 (docs/fix_hardsphere_louge.md)
+    double collisions = 0, one_sided = 0, disagreeing = 0;   // last step
+    double max_time_difference = 0, max_impulse_difference = 0;
+    double total_collisions = 0, total_mismatched = 0;       // whole run
+    double momentum[3] = {0, 0, 0}, energy = 0;              // whole run: sum of the own atoms' changes
+  } boundary;
+  void parallel_step(double dt, double start_time);
+  lecosim::collision::Domain local_domain() const;
+  void check_ghost_cutoff(double dt);
+  void exchange_boundary_records();
+  void supports_to_engine_ids(size_t n, const lecosim::collision::Domain &serial,
+                              const lecosim::collision::Domain &local);
+  std::vector<int> neighbour_ranks() const;
+  void sum_stats_over_ranks(size_t n_owned);
+  void kick_atom(int i, double dt, double *ki);  // v, omega += the force's (awake atoms); ki = dt f / m
 
   double parse_number(const char *keyword, const char *value);
   long parse_integer(const char *keyword, const char *value);

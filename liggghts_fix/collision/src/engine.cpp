@@ -48,6 +48,8 @@ const StepStats& EngineD<D>::step(double dt, const ParticleArrays& p, double sta
   stats.cap_hits = caps_before;
   sleeping_ = cfg.sleep && p.kick != nullptr && cfg.rest_velocity > 0.0;
   kick_ = p.kick;
+  ghost_ = p.ghost;
+  ghost_collisions.clear();
   load(p, dt);  // may throw; the caller's arrays are untouched until write_back()
   renew_lists_ahead(dt, p);
   predict_all(dt);
@@ -108,6 +110,7 @@ const StepStats& Engine::step(double dt, const ParticleArrays& particles, double
 GlobalHistory Engine::global_history() const noexcept { return impl_->global_history(); }
 void Engine::resume(const GlobalHistory& h) { impl_->resume(h); }
 const StepStats& Engine::last() const noexcept { return impl_->stats; }
+const std::vector<GhostCollision>& Engine::ghost_collisions() const noexcept { return impl_->ghost_collisions; }
 long Engine::total_collisions() const noexcept { return impl_->total_collisions; }
 long Engine::total_escapes() const noexcept { return impl_->total_escapes; }
 long Engine::total_tc_activations() const noexcept { return impl_->total_tc; }

@@ -48,6 +48,7 @@ struct Engine::Impl {
 
   EngineConfig cfg;
   StepStats stats;
+  std::vector<GhostCollision> ghost_collisions;  ///< of the last step (ParticleArrays::ghost)
   long total_collisions = 0;
   long total_escapes = 0;
   long total_tc = 0;
@@ -178,6 +179,8 @@ class EngineD final : public Engine::Impl {
   // sleeping across steps (EngineConfig::sleep, with the caller's kicks)
   bool sleeping_ = false;              ///< this step: particles at rest stay asleep
   const double* kick_ = nullptr;       ///< this step's kicks, in the caller's order
+  const std::uint8_t* ghost_ = nullptr;  ///< this step's ghost flags, in the caller's order (ParticleArrays::ghost)
+  void record_ghost_collision(int i, int j, double t, const Vec& vi, const Vec3& wi, const Vec& vj, const Vec3& wj);
   std::vector<SleepRecord> sleep_;     ///< per slot: what an asleep particle fell asleep with
   std::vector<Flag> asleep_;   ///< per slot: asleep at the end of the last step
   std::vector<Flag> kept_asleep_;  ///< per slot: asleep at the start of this step (not woken in load)

@@ -55,6 +55,14 @@ inline bool EngineD<D>::execute(int i, long events, bool& capped) {
       }
       const bool stopped_i = stop_if_capped(i, t);
       const bool stopped_j = stop_if_capped(j, t);
+      // a collision of an own particle with a ghost: what the own one receives is recorded
+      const bool across = ghost_ && ghost_[order_.caller_of(i)] != ghost_[order_.caller_of(j)];
+      Vec vi0, vj0;
+      Vec3 wi0, wj0;
+      if (across) {
+        vi0 = motion_[i].v, vj0 = motion_[j].v;
+        wi0 = dynamics_[i].spin, wj0 = dynamics_[j].spin;
+      }
       if (!stopped_i && !stopped_j) {  // else re-predict: one partner is static now
         if (predictions_[j].state != Stillness::moving && slow(i)) {
           slow_onto_static(i, j, t);
@@ -65,6 +73,7 @@ inline bool EngineD<D>::execute(int i, long events, bool& capped) {
           wake_if_resting(j);
           do_pair(i, j, t);
         }
+        if (across) record_ghost_collision(i, j, t, vi0, wi0, vj0, wj0);
       }
       recompute(i, t);
       recompute(j, t);
@@ -115,6 +124,28 @@ inline bool EngineD<D>::execute(int i, long events, bool& capped) {
       predictions_[i].time = kInf;
       return false;
   }
+}
+
+/// Records the pair collision of slots i and j (one of them a ghost) at time t, from their
+/// velocities and spins before it.
+template <int D>
+__attribute__((noinline)) void EngineD<D>::record_ghost_collision(int i, int j, double t, const Vec& vi, const Vec3& wi,
+                                                                  const Vec& vj, const Vec3& wj) {
+  const bool i_own = !ghost_[order_.caller_of(i)];
+  const int own = i_own ? i : j;
+  const Vec& v0 = i_own ? vi : vj;
+  const Vec3& w0 = i_own ? wi : wj;
+  const Dynamics& d = dynamics_[own];
+  const Vec dv = motion_[own].v - v0;
+  GhostCollision c;
+  c.owned = static_cast<std::size_t>(order_.caller_of(own));
+  c.ghost = static_cast<std::size_t>(order_.caller_of(i_own ? j : i));
+  c.time = time + t;
+  c.impulse = embed(d.mass * dv);
+  const double inertia = d.inv_inertia > 0.0 ? 1.0 / d.inv_inertia : 0.0;
+  c.energy_change = 0.5 * d.mass * (motion_[own].v.squaredNorm() - v0.squaredNorm()) +
+                    0.5 * inertia * (d.spin.squaredNorm() - w0.squaredNorm());
+  ghost_collisions.push_back(c);
 }
 
 template <int D>

@@ -163,6 +163,22 @@ struct ParticleArrays {
   /// and not to the asleep ones. With it (and the history) particles at rest sleep across steps
   /// (EngineConfig::sleep); without it every particle is awake at every step.
   const double* kick = nullptr;
+  /// optional, per particle: nonzero for a ghost, a copy of a particle that another process owns
+  /// (or a periodic image), given so that the caller's own particles meet it (the parallel fix,
+  /// docs/parallel_collisions.md). The engine moves and collides a ghost like any particle; the
+  /// caller writes back only its own. Every collision of a non-ghost with a ghost is recorded
+  /// (Engine::ghost_collisions()). nullptr: no ghosts (nothing recorded, the serial step).
+  const std::uint8_t* ghost = nullptr;
+};
+
+/// A pair collision of a caller's own particle with a ghost (ParticleArrays::ghost) in the last
+/// step: what the own particle received, for the caller to compare with the ghost's owner.
+struct GhostCollision {
+  std::size_t owned = 0;           ///< caller's index of the own particle
+  std::size_t ghost = 0;           ///< caller's index of the ghost
+  double time = 0.0;               ///< absolute time of the collision, s
+  Vec3 impulse = Vec3::Zero();     ///< momentum change of the own particle, kg m/s (m dv)
+  double energy_change = 0.0;      ///< kinetic energy change of the own particle (translation + spin), J
 };
 
 /// What a host must hand from one Engine to the next, besides the per-particle history, to
@@ -226,6 +242,9 @@ class Engine {
   const StepStats& step(double dt, const ParticleArrays& particles, double start_time);
 
   const StepStats& last() const noexcept;
+  /// The last step's collisions of own particles with ghosts, in execution order (empty without
+  /// ParticleArrays::ghost).
+  const std::vector<GhostCollision>& ghost_collisions() const noexcept;
   long total_collisions() const noexcept;
   long total_escapes() const noexcept;
   long total_tc_activations() const noexcept;
