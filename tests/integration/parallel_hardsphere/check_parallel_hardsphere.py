@@ -34,7 +34,12 @@ MIN_BOUNDARY = 1000    # cross-boundary collisions over the run on each decompos
 STEPS_ELASTIC = 500
 STEPS_BOX = 300
 BOX = 0.03             # m, both inputs
-N_BOX = 343            # 7^3 lattice sites of in.fast_closed_box
+N_BOX = 1000          # 10^3 lattice sites of in.fast_closed_box
+# the ghost cutoff: the narrowest the fix accepts (2 r + skin + 2 v_max dt = 3.1 mm, rounded up),
+# and one that holds a second ring of partners (two diameters more)
+CUTOFF_NARROW, CUTOFF_WIDE = "0.004", "0.008"
+RUNS_ELASTIC = ((1, "serial", CUTOFF_NARROW), (2, "ghosts", CUTOFF_NARROW), (2, "ghosts", CUTOFF_WIDE),
+                (3, "ghosts", CUTOFF_NARROW), (3, "ghosts", CUTOFF_WIDE))
 SEED = 1  # the phase of the velocity hash
 
 
@@ -73,8 +78,10 @@ def elastic(exe, indir, work):
     inp = os.path.join(indir, "in.elastic_periodic")
     failures = []
     serial_ke = None
-    for np_, mode in ((1, "serial"), (2, "ghosts"), (3, "ghosts")):
-        rows = thermo(run(exe, inp, os.path.join(work, "elastic-np%d" % np_), np_, mode, STEPS_ELASTIC))
+    mismatches = {}
+    for np_, mode, cutoff in RUNS_ELASTIC:
+        rows = thermo(run(exe, inp, os.path.join(work, "elastic-np%d-%s" % (np_, cutoff)), np_, mode, STEPS_ELASTIC,
+                          extra=[("cutoff", cutoff)]))
         first, last = rows[0], rows[-1]
         ke0, ke1 = first["ke"], last["ke"]
         p_scale = first["psum[4]"]  # sum m |v|
@@ -96,9 +103,10 @@ def elastic(exe, indir, work):
         ok_e = abs(dke - e_imb) <= REL_ROUNDOFF * ke0
         ok_p = all(abs(d - i) <= REL_ROUNDOFF * p_scale for d, i in zip(dp, p_imb))
         ok_n = boundary >= MIN_BOUNDARY
-        print("%-4s %d ranks: dKE/KE0 = %.3e = cross-boundary imbalance %.3e (difference %.1e); "
+        mismatches[(np_, cutoff)] = mismatched
+        print("%-4s %d ranks, ghost cutoff %s m: dKE/KE0 = %.3e = cross-boundary imbalance %.3e (difference %.1e); "
               "|dP - imbalance|/sum m|v| = %.1e"
-              % ("ok" if ok_e and ok_p else "FAIL", np_, dke / ke0, e_imb / ke0, (dke - e_imb) / ke0,
+              % ("ok" if ok_e and ok_p else "FAIL", np_, cutoff, dke / ke0, e_imb / ke0, (dke - e_imb) / ke0,
                  max(abs(d - i) for d, i in zip(dp, p_imb)) / p_scale))
         print("     %d ranks: %d cross-boundary collisions (%.1f per step), %d mismatched (%.2f%%: one-sided or "
               "disagreeing), momentum imbalance |P_imb|/sum m|v| = %.2e; KE against serial %.3e"
@@ -108,6 +116,14 @@ def elastic(exe, indir, work):
             failures.append("%d ranks: the energy or momentum drift is not what the cross-boundary collisions explain" % np_)
         if not ok_n:
             failures.append("%d ranks: only %d cross-boundary collisions (need %d)" % (np_, boundary, MIN_BOUNDARY))
+    # a wider ghost region holds more of each ghost's own partners: fewer ghosts move wrongly
+    for np_ in (2, 3):
+        narrow, wide = mismatches[(np_, CUTOFF_NARROW)], mismatches[(np_, CUTOFF_WIDE)]
+        ok = wide <= narrow
+        print("%-4s %d ranks: mismatched with the ghost cutoff %s m: %d, with %s m: %d"
+              % ("ok" if ok else "FAIL", np_, CUTOFF_NARROW, narrow, CUTOFF_WIDE, wide))
+        if not ok:
+            failures.append("%d ranks: more mismatches with the wider ghost region" % np_)
     return failures
 
 

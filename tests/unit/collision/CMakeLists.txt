@@ -12,6 +12,8 @@ lecosim_add_gtest(test_collision_history SOURCES test_history.cpp LIBS lecosim_c
 lecosim_add_gtest(test_collision_sleeping SOURCES test_sleeping.cpp LIBS lecosim_collision LABELS unit)
 # the resting-contact rule asks the force: pressed onto the body it rests, else it collides
 lecosim_add_gtest(test_collision_resting_contact SOURCES test_resting_contact.cpp LIBS lecosim_collision LABELS unit)
+# the parallel fix's record of own-ghost collisions and the comparison of two processes' records
+lecosim_add_gtest(test_collision_ghost_collisions SOURCES test_ghost_collisions.cpp LIBS lecosim_collision LABELS unit)
 lecosim_add_gtest(test_collision_bad_input SOURCES test_bad_input.cpp LIBS lecosim_collision LABELS "unit;bad-input")
 lecosim_add_gtest(test_collision_stress SOURCES test_stress.cpp LIBS lecosim_collision LABELS "unit;stress")
 
@@ -64,8 +66,23 @@ if(TARGET lecosim-liggghts)
       PASS_REGULAR_EXPRESSION "Fix hardsphere/louge runs on one MPI process only \\(this run has 2\\)"
       LABELS bad-input TIMEOUT 120
       ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
+    # parallel ghosts (docs/parallel_collisions.md): what the ghosts must hold, checked
+    foreach(t parallel_cutoff parallel_delay)
+      add_test(NAME fix_hardsphere_louge.${t}
+               COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 $<TARGET_FILE:lecosim-liggghts>
+                       -var src ${_dir} -log none -in ${_dir}/in.${t}
+               WORKING_DIRECTORY ${_run})
+      set_tests_properties(fix_hardsphere_louge.${t} PROPERTIES LABELS bad-input TIMEOUT 120
+        ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_MCA_btl_vader_single_copy_mechanism=none")
+    endforeach()
+    set_tests_properties(fix_hardsphere_louge.parallel_cutoff PROPERTIES PASS_REGULAR_EXPRESSION
+      "Fix hardsphere/louge parallel ghosts: the ghost cutoff [0-9.e-]+ m is shorter than 2 r_max \\+ skin \\+ 2 v_max dt = .* set communicate single cutoff [0-9.]+")
+    set_tests_properties(fix_hardsphere_louge.parallel_delay PROPERTIES PASS_REGULAR_EXPRESSION
+      "Fix hardsphere/louge parallel ghosts needs neigh_modify delay 0 every 1 check yes \\(this run has delay 10 every 1 check yes\\)")
   else()
     lecosim_skip_test(fix_hardsphere_louge.serial_only "needs mpiexec (MPIEXEC_EXECUTABLE not found)" LABELS bad-input)
+    lecosim_skip_test(fix_hardsphere_louge.parallel_cutoff "needs mpiexec (MPIEXEC_EXECUTABLE not found)" LABELS bad-input)
+    lecosim_skip_test(fix_hardsphere_louge.parallel_delay "needs mpiexec (MPIEXEC_EXECUTABLE not found)" LABELS bad-input)
   endif()
 else()
   lecosim_skip_test(fix_hardsphere_louge "the fix_hardsphere_louge.* tests need the drop-in executable lecosim-liggghts (LECOSIM_WITH_LIGGGHTS=OFF)"
