@@ -7,6 +7,13 @@ lecosim_add_python_test(parallel_hardsphere_elastic NEEDS lecosim-liggghts
   ARGS   elastic $<TARGET_FILE:lecosim-liggghts> ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work
   LABELS integration parallel
   TIMEOUT 300)
+# Homogeneous cooling (e = 0.9): Haff's law on 2 and 3 ranks within the serial seeds' scatter, and
+# the serial runs against Enskog-Haff theory.
+lecosim_add_python_test(parallel_hardsphere_haff NEEDS lecosim-liggghts
+  SCRIPT check_parallel_hardsphere.py
+  ARGS   haff $<TARGET_FILE:lecosim-liggghts> ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work
+  LABELS integration parallel
+  TIMEOUT 300)
 # Fast particles in a closed box across subdomains: none lost, none duplicated, none escaped.
 lecosim_add_python_test(parallel_hardsphere_closed_box NEEDS lecosim-liggghts
   SCRIPT check_parallel_hardsphere.py

@@ -2,7 +2,7 @@
 """fix hardsphere/louge on 2 and 3 MPI processes (keyword parallel ghosts, the first, non-iterated
 stage of docs/parallel_collisions.md) against the serial fix, LIGGGHTS alone (lecosim-liggghts).
 
-elastic: elastic frictionless spheres (e = 1, mu = 0, no force) in a periodic box (in.elastic_periodic,
+elastic: elastic frictionless spheres (e = 1, mu = 0, no force) in a periodic box (in.periodic_spheres,
   1000 spheres, solid fraction 0.155, STEPS steps), serial and in slabs along x on 2 and 3 processes.
   What the scheme guarantees, computed here from the run's own outputs:
   * serial: kinetic energy and momentum constant to round-off (REL_ROUNDOFF);
@@ -13,13 +13,19 @@ elastic: elastic frictionless spheres (e = 1, mu = 0, no force) in a periodic bo
     of every cross-boundary collision agree these sums vanish; what is left is the scheme's error,
     printed with the mismatch counts (outputs 23-29) and the energy against the serial run;
   * enough cross-boundary collisions to mean something (MIN_BOUNDARY).
+haff: the same box with e = 0.9 (homogeneous cooling): the granular temperature T = 2 KE / (3 N m)
+  follows Haff's law, T^(-1/2) linear in time with the slope (1 - e^2) (2/3) n g0 d^2 sqrt(pi)
+  (Enskog's collision frequency 4 n g0 d^2 sqrt(pi T), g0 Carnahan-Starling; independent of T0).
+  Fitted over STEPS_HAFF steps: each serial seed within REL_HAFF of the theory; the slope on 2 and 3
+  processes (narrow ghost cutoff, the scheme's largest error) within the serial seeds' scatter
+  (their mean +- 3 standard deviations).
 closed_box: fast particles (about 5 m/s, ~1.5 mm a step, d = 2 mm) in a box with walls on every
   face, gravity, e = 0.9, mu = 0.3 (in.fast_closed_box), serial and on 2 and 3 processes: the atom
   count never changes (thermo_modify lost error), the last dump holds every ID 1..N once (none lost,
   none duplicated across migration) and every sphere inside the box (none escaped), the fix's
   escape count 0.
 
-usage: check_parallel_hardsphere.py {elastic|closed_box} LIGGGHTS_EXE INPUT_DIR WORKDIR
+usage: check_parallel_hardsphere.py {elastic|haff|closed_box} LIGGGHTS_EXE INPUT_DIR WORKDIR
 """
 import os
 import subprocess
@@ -41,13 +47,17 @@ CUTOFF_NARROW, CUTOFF_WIDE = "0.004", "0.008"
 RUNS_ELASTIC = ((1, "serial", CUTOFF_NARROW), (2, "ghosts", CUTOFF_NARROW), (2, "ghosts", CUTOFF_WIDE),
                 (3, "ghosts", CUTOFF_NARROW), (3, "ghosts", CUTOFF_WIDE))
 SEED = 1  # the phase of the velocity hash
+STEPS_HAFF = 400       # 0.04 s: T falls to ~1/9 of T0
+HAFF_SEEDS = (1, 2, 3, 4)
+REL_HAFF = 0.08        # Enskog's theory at solid fraction 0.155 with molecular chaos: a few per cent
+N_GAS, D, RHO = 1000, 0.002, 1150.0
 
 
-def run(exe, inp, workdir, np_, mode, steps, extra=()):
+def run(exe, inp, workdir, np_, mode, steps, extra=(), seed=SEED):
     os.makedirs(workdir, exist_ok=True)
     cmd = ([] if np_ == 1 else ["mpirun", "--oversubscribe", "--mca", "mpi_yield_when_idle", "1", "-np", str(np_)])
     cmd += [exe, "-log", "none", "-in", inp, "-var", "np", str(np_), "-var", "mode", mode,
-            "-var", "seed", str(SEED), "-var", "steps", str(steps)]
+            "-var", "seed", str(seed), "-var", "steps", str(steps)]
     for k, v in extra:
         cmd += ["-var", k, v]
     p = subprocess.run(cmd, cwd=workdir, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, errors="replace")
@@ -75,13 +85,13 @@ def thermo(out):
 
 
 def elastic(exe, indir, work):
-    inp = os.path.join(indir, "in.elastic_periodic")
+    inp = os.path.join(indir, "in.periodic_spheres")
     failures = []
     serial_ke = None
     mismatches = {}
     for np_, mode, cutoff in RUNS_ELASTIC:
         rows = thermo(run(exe, inp, os.path.join(work, "elastic-np%d-%s" % (np_, cutoff)), np_, mode, STEPS_ELASTIC,
-                          extra=[("cutoff", cutoff)]))
+                          extra=[("cutoff", cutoff), ("e", "1.0")]))
         first, last = rows[0], rows[-1]
         ke0, ke1 = first["ke"], last["ke"]
         p_scale = first["psum[4]"]  # sum m |v|
@@ -127,6 +137,47 @@ def elastic(exe, indir, work):
     return failures
 
 
+def haff(exe, indir, work):
+    import math
+    inp = os.path.join(indir, "in.periodic_spheres")
+    e = 0.9
+    mass = math.pi * D ** 3 * RHO / 6
+    phi = N_GAS * math.pi * D ** 3 / 6 / BOX ** 3
+    g0 = (1 - phi / 2) / (1 - phi) ** 3
+    theory = (1 - e * e) * 2.0 / 3.0 * (N_GAS / BOX ** 3) * g0 * D * D * math.sqrt(math.pi)
+
+    def slope(rows):
+        t = [r["Step"] * 1e-4 for r in rows]
+        y = [(2 * r["ke"] / (3 * N_GAS * mass)) ** -0.5 for r in rows]
+        tm, ym = sum(t) / len(t), sum(y) / len(y)
+        return sum((a - tm) * (b - ym) for a, b in zip(t, y)) / sum((a - tm) ** 2 for a in t)
+
+    failures = []
+    serial = []
+    for seed in HAFF_SEEDS:
+        rows = thermo(run(exe, inp, os.path.join(work, "haff-np1-seed%d" % seed), 1, "serial", STEPS_HAFF,
+                          extra=[("cutoff", CUTOFF_NARROW), ("e", repr(e))], seed=seed))
+        s = slope(rows)
+        serial.append(s)
+        ok = abs(s / theory - 1) <= REL_HAFF
+        print("%-4s serial seed %d: d(T^-1/2)/dt = %.3f s/m/s, Enskog-Haff %.3f (ratio %.4f)" % ("ok" if ok else "FAIL", seed, s, theory, s / theory))
+        if not ok:
+            failures.append("serial seed %d: cooling rate %.3f not within %g of Enskog-Haff %.3f" % (seed, s, REL_HAFF, theory))
+    mean = sum(serial) / len(serial)
+    std = (sum((s - mean) ** 2 for s in serial) / (len(serial) - 1)) ** 0.5
+    for np_ in (2, 3):
+        rows = thermo(run(exe, inp, os.path.join(work, "haff-np%d" % np_), np_, "ghosts", STEPS_HAFF,
+                          extra=[("cutoff", CUTOFF_NARROW), ("e", repr(e))]))
+        s = slope(rows)
+        ok = abs(s - mean) <= 3 * std
+        print("%-4s %d ranks: d(T^-1/2)/dt = %.3f, serial %.3f +- %.3f (seeds), Enskog-Haff %.3f; %d cross-boundary "
+              "collisions, %d mismatched" % ("ok" if ok else "FAIL", np_, s, mean, std, theory, rows[-1]["hs[28]"],
+                                             rows[-1]["hs[29]"]))
+        if not ok:
+            failures.append("%d ranks: cooling rate %.3f outside the serial scatter %.3f +- 3 x %.3f" % (np_, s, mean, std))
+    return failures
+
+
 def closed_box(exe, indir, work):
     inp = os.path.join(indir, "in.fast_closed_box")
     failures = []
@@ -159,11 +210,11 @@ def closed_box(exe, indir, work):
 
 
 def main():
-    if len(sys.argv) != 5 or sys.argv[1] not in ("elastic", "closed_box"):
+    if len(sys.argv) != 5 or sys.argv[1] not in ("elastic", "haff", "closed_box"):
         raise SystemExit(__doc__)
     what, exe, indir, work = sys.argv[1:]
     foamcase.mpi_environment()
-    failures = (elastic if what == "elastic" else closed_box)(exe, indir, work)
+    failures = {"elastic": elastic, "haff": haff, "closed_box": closed_box}[what](exe, indir, work)
     if failures:
         print("\n".join("FAIL: " + f for f in failures))
         sys.exit(1)
