@@ -12,7 +12,10 @@
    gravity, gas coupling, ...), then free flight over dt with the binary
    collisions in time order. The physics lives in liggghts_fix/collision
    (lecosim::collision::Engine, no LIGGGHTS header); this fix only converts.
-   See docs/fix_hardsphere_louge.md and docs/collision.md.
+   On several MPI processes (keyword parallel ghosts) each process steps its
+   atoms with LIGGGHTS' ghosts: fix_hardsphere_louge_parallel.cpp.
+   See docs/fix_hardsphere_louge.md, docs/collision.md and
+   docs/parallel_collisions.md.
 ------------------------------------------------------------------------- */
 
 #ifdef FIX_CLASS
@@ -142,8 +145,21 @@ The message lists the keywords.
 E: Fix hardsphere/louge requires per-atom radius, density, rmass and omega (atom_style granular or sphere)
 Use atom_style granular.
 
-E: Fix hardsphere/louge runs on one MPI process only (this run has N)
-Parallel support (ghost particles, events across processes) does not exist yet: run serially.
+E: Fix hardsphere/louge runs on one MPI process only (this run has N) unless parallel ghosts is given ...
+Run serially, or add parallel ghosts: the first stage of the parallel scheme, not exact
+(docs/parallel_collisions.md; its error is outputs 23-33).
+
+E: Fix hardsphere/louge parallel ghosts needs neigh_modify delay 0 every 1 check yes ...
+Else an atom could move more than skin/2 between two ghost updates, past the ghosts.
+
+E: Fix hardsphere/louge parallel ghosts: the ghost cutoff X m is shorter than 2 r_max + skin + 2 v_max dt = Y m: set communicate single cutoff Y ...
+Checked every step with the largest speed after the kick: raise the cutoff (with a margin).
+
+E: Fix hardsphere/louge parallel ghosts: a ghost is an image more than 2 box lengths away ...
+The periodic box is shorter than the ghost cutoff: a smaller cutoff or a larger box.
+
+E: Fix hardsphere/louge parallel ghosts: a ghost's owner is not a neighbour in the processor grid
+A bug (the ranks within the ghost cutoff are computed from the processor grid): please report.
 
 E: Fix hardsphere/louge: atoms of group G are also integrated by fix ID (style)
 Remove the other integrator (fix nve/sphere, fix nve, ...) for these atoms.
