@@ -336,7 +336,9 @@ void FixHardsphereLouge::parallel_step(double dt, double start_time)
   } catch (const lecosim::coupler::InputError &e) {
     error->one(FLERR, (std::string("Fix hardsphere/louge: ") + e.what()).c_str());
   }
-  for (const std::string &w : warnings) error->warning(FLERR, ("Fix hardsphere/louge: " + w).c_str());
+  // each process's engine warns about its own atoms and ghosts
+  for (const std::string &w : warnings)
+    error->warning(FLERR, ("Fix hardsphere/louge (process " + std::to_string(comm->me) + "): " + w).c_str());
   warnings.clear();
 
   // the owned atoms' results only
