@@ -134,6 +134,8 @@ class EngineD final : public Engine::Impl {
   void wake_if_resting(int i);
   bool stop_if_capped(int i, double t);
   // ------------------------------------------------------------ event_driver.hpp
+  void execute_pair(int i, int j, double t);
+  void execute_pair_recorded(int i, int j, double t);
   bool execute(int i, long events, bool& capped);
   bool total_cap_reached(double t, long events);
   bool report_cap(double t, long events);
@@ -180,7 +182,6 @@ class EngineD final : public Engine::Impl {
   bool sleeping_ = false;              ///< this step: particles at rest stay asleep
   const double* kick_ = nullptr;       ///< this step's kicks, in the caller's order
   const std::uint8_t* ghost_ = nullptr;  ///< this step's ghost flags, in the caller's order (ParticleArrays::ghost)
-  void record_ghost_collision(int i, int j, double t, const Vec& vi, const Vec3& wi, const Vec& vj, const Vec3& wj);
   std::vector<SleepRecord> sleep_;     ///< per slot: what an asleep particle fell asleep with
   std::vector<Flag> asleep_;   ///< per slot: asleep at the end of the last step
   std::vector<Flag> kept_asleep_;  ///< per slot: asleep at the start of this step (not woken in load)

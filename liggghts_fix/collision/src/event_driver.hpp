@@ -55,25 +55,10 @@ inline bool EngineD<D>::execute(int i, long events, bool& capped) {
       }
       const bool stopped_i = stop_if_capped(i, t);
       const bool stopped_j = stop_if_capped(j, t);
-      // a collision of an own particle with a ghost: what the own one receives is recorded
-      const bool across = ghost_ && ghost_[order_.caller_of(i)] != ghost_[order_.caller_of(j)];
-      Vec vi0, vj0;
-      Vec3 wi0, wj0;
-      if (across) {
-        vi0 = motion_[i].v, vj0 = motion_[j].v;
-        wi0 = dynamics_[i].spin, wj0 = dynamics_[j].spin;
-      }
       if (!stopped_i && !stopped_j) {  // else re-predict: one partner is static now
-        if (predictions_[j].state != Stillness::moving && slow(i)) {
-          slow_onto_static(i, j, t);
-        } else if (predictions_[i].state != Stillness::moving && slow(j)) {
-          slow_onto_static(j, i, t);
-        } else {
-          wake_if_resting(i);
-          wake_if_resting(j);
-          do_pair(i, j, t);
-        }
-        if (across) record_ghost_collision(i, j, t, vi0, wi0, vj0, wj0);
+        // with ghosts (the parallel fix) the collisions of own particles with ghosts are recorded
+        if (__builtin_expect(ghost_ != nullptr, 0)) execute_pair_recorded(i, j, t);
+        else execute_pair(i, j, t);
       }
       recompute(i, t);
       recompute(j, t);
@@ -126,11 +111,31 @@ inline bool EngineD<D>::execute(int i, long events, bool& capped) {
   }
 }
 
-/// Records the pair collision of slots i and j (one of them a ghost) at time t, from their
-/// velocities and spins before it.
+/// The pair collision of slots i and j at time t, with the contact rules.
 template <int D>
-__attribute__((noinline)) void EngineD<D>::record_ghost_collision(int i, int j, double t, const Vec& vi, const Vec3& wi,
-                                                                  const Vec& vj, const Vec3& wj) {
+inline void EngineD<D>::execute_pair(int i, int j, double t) {
+  if (predictions_[j].state != Stillness::moving && slow(i)) {
+    slow_onto_static(i, j, t);
+  } else if (predictions_[i].state != Stillness::moving && slow(j)) {
+    slow_onto_static(j, i, t);
+  } else {
+    wake_if_resting(i);
+    wake_if_resting(j);
+    do_pair(i, j, t);
+  }
+}
+
+/// The same, and if one of the two is a ghost (ParticleArrays::ghost) what the own one received
+/// is recorded (Engine::ghost_collisions()).
+template <int D>
+__attribute__((noinline)) void EngineD<D>::execute_pair_recorded(int i, int j, double t) {
+  if (ghost_[order_.caller_of(i)] == ghost_[order_.caller_of(j)]) {
+    execute_pair(i, j, t);
+    return;
+  }
+  const Vec vi = motion_[i].v, vj = motion_[j].v;
+  const Vec3 wi = dynamics_[i].spin, wj = dynamics_[j].spin;
+  execute_pair(i, j, t);
   const bool i_own = !ghost_[order_.caller_of(i)];
   const int own = i_own ? i : j;
   const Vec& v0 = i_own ? vi : vj;
