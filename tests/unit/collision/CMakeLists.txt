@@ -66,6 +66,16 @@ if(TARGET lecosim-liggghts)
       PASS_REGULAR_EXPRESSION "Fix hardsphere/louge runs on one MPI process only \\(this run has 2\\)"
       LABELS bad-input TIMEOUT 120
       ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
+    # parallel ghosts on 2 and 3 processes: the periodic 2D test's exact checks
+    foreach(np 2 3)
+      add_test(NAME fix_hardsphere_louge.periodic_np${np}
+               COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${np} $<TARGET_FILE:lecosim-liggghts>
+                       -var src ${_dir} -var par ghosts -log none -in ${_dir}/in.periodic
+               WORKING_DIRECTORY ${_run})
+      set_tests_properties(fix_hardsphere_louge.periodic_np${np} PROPERTIES
+        PASS_REGULAR_EXPRESSION "CHECK 1" LABELS "integration;parallel" TIMEOUT 120
+        ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_MCA_btl_vader_single_copy_mechanism=none")
+    endforeach()
     # parallel ghosts (docs/parallel_collisions.md): what the ghosts must hold, checked
     foreach(t parallel_cutoff parallel_delay)
       add_test(NAME fix_hardsphere_louge.${t}
@@ -81,6 +91,8 @@ if(TARGET lecosim-liggghts)
       "Fix hardsphere/louge parallel ghosts needs neigh_modify delay 0 every 1 check yes \\(this run has delay 10 every 1 check yes\\)")
   else()
     lecosim_skip_test(fix_hardsphere_louge.serial_only "needs mpiexec (MPIEXEC_EXECUTABLE not found)" LABELS bad-input)
+    lecosim_skip_test(fix_hardsphere_louge.periodic_np2 "needs mpiexec (MPIEXEC_EXECUTABLE not found)" LABELS integration parallel)
+    lecosim_skip_test(fix_hardsphere_louge.periodic_np3 "needs mpiexec (MPIEXEC_EXECUTABLE not found)" LABELS integration parallel)
     lecosim_skip_test(fix_hardsphere_louge.parallel_cutoff "needs mpiexec (MPIEXEC_EXECUTABLE not found)" LABELS bad-input)
     lecosim_skip_test(fix_hardsphere_louge.parallel_delay "needs mpiexec (MPIEXEC_EXECUTABLE not found)" LABELS bad-input)
   endif()
