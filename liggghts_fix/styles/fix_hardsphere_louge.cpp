@@ -439,21 +439,33 @@ void FixHardsphereLouge::initial_integrate(int /*vflag*/)
   totals.capped += last.capped_particles;
   totals.resting += last.resting_particles;
 
-  if (!direct) {  // else the engine wrote into LIGGGHTS' arrays
-    // With mu = wall_mu = 0 no collision changes a spin: omega is left as the kick made it.
-    const bool spins_changed = !(config.particle.mu == 0.0 && config.wall.mu == 0.0);
-    for (size_t a = 0; a < n; a++) {
-      const int i = index[a];
-      for (int k = 0; k < 3; k++) {
-        x[i][k] = xbuf[3 * a + k];
-        v[i][k] = vbuf[3 * a + k];
-      }
-      if (spins_changed)
-        for (int k = 0; k < 3; k++) omega[i][k] = wbuf[3 * a + k];
-      for (int k = 0; k < nh; k++) history[i][k] = hbuf[nh * a + k];
-    }
-  }
+  if (!direct) write_back(n);  // else the engine wrote into LIGGGHTS' arrays
   step_cpu_ms = 1e3 * (lecosim::coupler::threadCpuSeconds() - cpu_start);
+}
+
+/* ----------------------------------------------------------------------
+   The engine's results for the atoms index[0..n) from its copies: positions, velocities, spins
+   (with mu = wall_mu = 0 no collision changes a spin: omega is left as the kick made it) and
+   per-atom history.
+------------------------------------------------------------------------- */
+
+void FixHardsphereLouge::write_back(size_t n)
+{
+  double **x = atom->x;
+  double **v = atom->v;
+  double **omega = atom->omega;
+  const int nh = col::kHistoryValues;
+  const bool spins_changed = !(config.particle.mu == 0.0 && config.wall.mu == 0.0);
+  for (size_t a = 0; a < n; a++) {
+    const int i = index[a];
+    for (int k = 0; k < 3; k++) {
+      x[i][k] = xbuf[3 * a + k];
+      v[i][k] = vbuf[3 * a + k];
+    }
+    if (spins_changed)
+      for (int k = 0; k < 3; k++) omega[i][k] = wbuf[3 * a + k];
+    for (int k = 0; k < nh; k++) history[i][k] = hbuf[nh * a + k];
+  }
 }
 
 /* ----------------------------------------------------------------------

@@ -115,6 +115,7 @@ class FixHardsphereLouge : public Fix {
                               const lecosim::collision::Domain &local);
   std::vector<int> neighbour_ranks() const;
   void sum_stats_over_ranks(size_t n_owned);
+  void write_back(size_t n);  // x, v, omega, history of index[0..n) from the engine's copies
   void kick_atom(int i, double dt, double *ki);  // v, omega += the force's (awake atoms); ki = dt f / m
 
   double parse_number(const char *keyword, const char *value);

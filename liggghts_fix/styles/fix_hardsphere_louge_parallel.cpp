@@ -341,19 +341,11 @@ void FixHardsphereLouge::parallel_step(double dt, double start_time)
     error->warning(FLERR, ("Fix hardsphere/louge (process " + std::to_string(comm->me) + "): " + w).c_str());
   warnings.clear();
 
-  // the owned atoms' results only
-  const bool spins_changed = !(config.particle.mu == 0.0 && config.wall.mu == 0.0);
+  // the owned atoms' results only, each support as an atom ID again (the history's meaning
+  // outside this step, as in serial)
+  write_back(n_owned);
   for (size_t a = 0; a < n_owned; a++) {
-    const int i = index[a];
-    for (int k = 0; k < 3; k++) {
-      x[i][k] = xbuf[3 * a + k];
-      v[i][k] = vbuf[3 * a + k];
-    }
-    if (spins_changed)
-      for (int k = 0; k < 3; k++) omega[i][k] = wbuf[3 * a + k];
-    for (int k = 0; k < nh; k++) history[i][k] = hbuf[nh * a + k];
-    // the support as an atom ID again (the history's meaning outside this step, as in serial)
-    double &support = history[i][col::kHistorySupport];
+    double &support = history[index[a]][col::kHistorySupport];
     if (support >= 0.0) support = std::floor(support / kImageCodes);
     else if (support <= -2.0) support = convert_wall_code(support, local, serial);  // always there
   }
