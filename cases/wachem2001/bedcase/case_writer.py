@@ -109,7 +109,8 @@ def write_decomposition(case, s, np_):
     else:
         firsts = decomposition.equal_rows(s.rows, np_)
         why = "equal: the rows shared out as evenly as whole rows allow%s" % (
-            "\n(hard spheres: the particles run on the master, the gas alone is decomposed)" if s.collisions == "hardsphere" else "")
+            "\n(--particle-decomposition master: the particles run on the master, the gas alone is decomposed)"
+            if s.particle_decomposition == "master" else "")
     slabs = decomposition.slabs(firsts, s.rows, s.cell_height, counts)
     fd.write(os.path.join(case, "system", "decomposeParDict"), "dictionary", "decomposeParDict", Dict(
         Comment("Read by decomposePar for --np N > 1: the column (%d x %d x %d cells) cut into %d slabs of whole rows, rank 0\n"
@@ -154,12 +155,31 @@ def coupling_entries(s):
         out.append("smoothingLength  %s;   // [m] --smoothing-length" % fd.number(s.smoothing_length))
     if s.coupling is not None:
         out.append("coupling         %s;   // --coupling" % s.coupling)
-    if s.collisions == "hardsphere" and s.np > 1:
-        # fix hardsphere/louge is serial: with --np > 1 LIGGGHTS runs on the master alone (the
-        # solver's default, slabs, runs it on every rank in the gas's slabs of rows; on one rank
-        # the key has no effect and is not written)
-        out.append("particleDecomposition master;   // --collisions hardsphere (serial) with --np > 1")
+    entry = particle_decomposition_entry(s)
+    if entry:
+        out.append(entry)
     return out
+
+
+def particle_decomposition_entry(s):
+    """couplingProperties' particleDecomposition of --particle-decomposition with --np > 1; None on one
+    rank (the key has no effect there and is not written)."""
+    if s.particle_decomposition == "master":
+        return "particleDecomposition master;   // --particle-decomposition master: LIGGGHTS on the master alone"
+    if s.particle_decomposition == "slabs":
+        return "particleDecomposition slabs;    // --particle-decomposition slabs: LIGGGHTS on every rank, in its slab"
+    return None
+
+
+def set_particle_decomposition(case, s):
+    """A continued run's particleDecomposition (its --np may have changed): the entry of
+    particle_decomposition_entry in place of any written before."""
+    path = os.path.join(case, "constant", "couplingProperties")
+    with open(path) as f:
+        lines = [line for line in f.read().splitlines() if not line.startswith("particleDecomposition ")]
+    entry = particle_decomposition_entry(s)
+    with open(path, "w") as f:
+        f.write("\n".join(lines + ([entry] if entry else [])) + "\n")
 
 
 def set_solver_controls(case, s, momentum_predictor):

@@ -13,20 +13,54 @@ XI = 0.33             # tangential restitution of the hard-sphere fix (the paper
 TC_DURATION = 1e-5    # s, the fix's TC model (its default; docs/fix_hardsphere_louge.md)
 POISSON = 0.33
 REFERENCE_DIAMETER = 1.545e-3
+# Hard spheres on several ranks (--np > 1, --particle-decomposition slabs: fix hardsphere/louge
+# parallel ghosts): the ghost cutoff must hold every atom an owned atom can touch in a step,
+# 2 r_max + skin + 2 v_max dt (the fix checks it every step and stops naming the value that would
+# do). v_max is bounded by GHOST_SPEED_BOUND: 10 m/s, three times the free fall over the 0.5 m
+# column (sqrt(2 g H) = 3.1 m/s) and eleven times the paper's largest superficial velocity (0.9 m/s);
+# the cutoff is rounded up to 0.1 mm. For the paper's particles at dt = 1e-4 s:
+# 1.545 + 0.4 + 2 x 10 x 1e-4 m = 3.945 mm -> 4.0 mm (2.6 d_p).
+GHOST_SPEED_BOUND = 10.0    # m/s
+BOUNDARY_STATS_FILE = "post/boundary_collisions.txt"
 
 
 def fmt(x):
     return "%.9g" % x
 
 
+def parallel_ghosts(s):
+    """Whether the hard-sphere fix runs on several ranks (--np > 1 with --particle-decomposition slabs)."""
+    return s.collisions == "hardsphere" and getattr(s, "particle_decomposition", None) == "slabs"
+
+
+def skin(s):
+    """The skin of LIGGGHTS' neighbour lists: 0.4 mm for the paper's particles, in proportion to d_p."""
+    return float("%.6g" % (0.0004 * s.diameter / REFERENCE_DIAMETER))
+
+
+def ghost_cutoff(s):
+    """The ghost cutoff of the parallel hard-sphere fix: d_p + skin + 2 GHOST_SPEED_BOUND dt, rounded
+    up to 0.1 mm (see GHOST_SPEED_BOUND)."""
+    reach = s.diameter + skin(s) + 2 * GHOST_SPEED_BOUND * s.particle_dt
+    return math.ceil(reach / 1e-4 - 1e-9) * 1e-4
+
+
 def header(s, dimension):
-    return ["atom_style    granular",
-            "atom_modify   map array",
-            "dimension     %d" % dimension,
-            "boundary      f f %s" % ("f" if dimension == 3 else "p"),
-            "newton        off",
-            "communicate   single vel yes",
-            "units         si"]
+    if parallel_ghosts(s):
+        communicate = ["# fix hardsphere/louge parallel ghosts: ghosts within %s m of each subdomain, what an owned atom"
+                       % fmt(ghost_cutoff(s)),
+                       "# can touch in a step, d_p + skin + 2 v_max dt with v_max <= %s m/s (bedcase/liggghts_script.py)"
+                       % fmt(GHOST_SPEED_BOUND),
+                       "communicate   single cutoff %s vel yes" % fmt(ghost_cutoff(s))]
+    else:
+        communicate = ["communicate   single vel yes"]
+    return (["atom_style    granular",
+             "atom_modify   map array",
+             "dimension     %d" % dimension,
+             "boundary      f f %s" % ("f" if dimension == 3 else "p"),
+             "newton        off"]
+            + communicate
+            + ["units         si"])
 
 
 def sphere_mass_lines(s):
@@ -36,8 +70,9 @@ def sphere_mass_lines(s):
             "variable      sphereMass equal %s*PI*(%s)^3/6" % (fmt(s.density), fmt(s.diameter)),
             "set           group all mass ${sphereMass}",
             # skin of LIGGGHTS' neighbour lists: 0.4 mm for the paper's particles
-            "neighbor      %s bin" % fmt(float("%.6g" % (0.0004 * s.diameter / REFERENCE_DIAMETER))),
-            "neigh_modify  delay 0"]
+            "neighbor      %s bin" % fmt(skin(s)),
+            # the parallel fix needs the ghosts renewed whenever an atom moved skin/2 (every step checked)
+            "neigh_modify  delay 0 every 1 check yes" if parallel_ghosts(s) else "neigh_modify  delay 0"]
 
 
 def wall_planes(s, dimension, model="hertz"):
@@ -74,13 +109,25 @@ def collision_lines(s, dimension, timestep, stats_file, stiffness=None):
                  "# if its net acceleration presses it onto what it hits by more than wake_acceleration, which also",
                  "# wakes it when that acceleration changes by more (run option --wake-acceleration).",
                  "timestep      %s" % fmt(timestep),
-                 "fix           integr all hardsphere/louge e %s mu %s xi %s wall_e %s wall_mu %s wall_xi %s rest_velocity %s tc %s%s"
-                 % (e, mu, xi, e, fmt(s.wall_friction), xi, fmt(s.rest_velocity), tc, wake_keyword),
+                 "fix           integr all hardsphere/louge e %s mu %s xi %s wall_e %s wall_mu %s wall_xi %s rest_velocity %s tc %s%s%s"
+                 % (e, mu, xi, e, fmt(s.wall_friction), xi, fmt(s.rest_velocity), tc, wake_keyword,
+                    " parallel ghosts" if parallel_ghosts(s) else ""),
                  "# The collision statistics, averaged over blocks of 100 steps (docs/fix_hardsphere_louge.md, outputs):",
                  "# collisions per step, the most collisions of one particle, steps cut by the total cap and",
-                 "# particles found behind a wall (both cumulative), particles brought to rest by the per-particle cap.",
-                 "fix           collisionStats all ave/time 1 100 100 f_integr[1] f_integr[4] f_integr[8] f_integr[9] "
-                 "f_integr[12] file %s" % stats_file]
+                 "# particles found behind a wall (both cumulative), particles brought to rest by the per-particle cap."]
+        if parallel_ghosts(s):
+            lines += ["# With parallel ghosts these are every rank's engine's, ghosts' events included, summed over the",
+                      "# ranks: a collision across a subdomain boundary counts on both sides, one between two ghosts on",
+                      "# each rank that holds both (docs/fix_hardsphere_louge.md, outputs)."]
+        lines += ["fix           collisionStats all ave/time 1 100 100 f_integr[1] f_integr[4] f_integr[8] f_integr[9] "
+                  "f_integr[12] file %s" % stats_file]
+        if parallel_ghosts(s):
+            lines += ["# Every step, the collisions across the subdomain boundaries (outputs 23-33): cross-boundary",
+                      "# collisions, one-sided, disagreeing, largest time and relative impulse difference of a matched",
+                      "# pair, cross-boundary and mismatched (cumulative), and what the owned atoms received in them",
+                      "# (momentum x, y, z and kinetic energy, summed over the run: 0 where every one matched).",
+                      "fix           boundaryStats all ave/time 1 1 1 %s file %s"
+                      % (" ".join("f_integr[%d]" % k for k in range(23, 34)), BOUNDARY_STATS_FILE)]
         return lines
     lines = ["# LIGGGHTS' native soft-sphere contact (Hertz with tangential history), e = %s, mu = %s" % (e, mu),
              "# (Table 1: 0.9, 0.3). Young's modulus %s Pa (run option --stiffness, with --particle-dt), by default" % fmt(stiffness),

@@ -149,12 +149,17 @@ OPTIONS = [
            "OpenFOAM write interval [s] (fields and liggghts.restart)", "a tenth of --time, at least 0.01 s"),
     Option("--np", Range("a number of MPI ranks", 1, integer=True), 1,
            "MPI ranks (decomposePar into slabs of whole rows, --decomposition); LIGGGHTS on every rank in "
-           "its slab, on rank 0 alone with --collisions hardsphere", on_continue=True),
+           "its slab (--particle-decomposition)", on_continue=True),
+    Option("--particle-decomposition", ["slabs", "master"], None,
+           "placement of the particles on --np N > 1 ranks (couplingProperties particleDecomposition): slabs (LIGGGHTS on every rank, "
+           "in the gas's slabs of rows; the hard-sphere fix with parallel ghosts, not exact: its cross-boundary "
+           "mismatches are counted, docs/parallel_collisions.md) or master (rank 0 alone, the gas alone decomposed: "
+           "the serial fix, exact)", "slabs with --np > 1", on_continue=True),
     Option("--decomposition", ["balanced", "equal"], None,
            "cut of the gas rows into the slabs of --np N > 1 ranks (decomposePar method manual, whole rows, rank 0 at "
            "the bottom): balanced (each slab about 1/N of the initial bed's particles, as LIGGGHTS runs on every rank "
            "with the particles of its slab) or equal (equal numbers of rows)",
-           "balanced with --np > 1; equal with --collisions hardsphere (particles on the master)", on_continue=True),
+           "balanced with --np > 1; equal with --particle-decomposition master", on_continue=True),
     Option("--name", "text", None, "run name", "STRATEGY-U<U>-COLLISIONS (C4080-... for paper-C-4080)"),
     Option("--out", "path", None, "run folder", "cases/wachem2001/runs/NAME"),
     Option("--continue", "flag", False, "go on from the last written time of the run in NAME/--out up to --time", on_continue=True),

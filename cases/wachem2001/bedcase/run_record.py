@@ -7,6 +7,7 @@ import json
 import os
 import subprocess
 
+from . import liggghts_script
 from .settings import ROOT
 
 
@@ -43,7 +44,10 @@ def record(s, decomposition):
         "tangential_restitution": s.tangential_restitution, "tc_duration": s.tc_duration,
         "pressure_gradient_force": s.pressure_gradient_force, "shear_force": s.shear_force,
         "momentum_predictor": s.momentum_predictor or "off", "pressure_solver": s.pressure_solver or "auto",
-        "np": s.np, "decomposition": decomposition or "none (one rank)", "write_interval": s.write_interval,
+        "np": s.np, "decomposition": decomposition or "none (one rank)",
+        "particle_decomposition": s.particle_decomposition or "none (one rank)",
+        "ghost_cutoff": liggghts_script.ghost_cutoff(s) if liggghts_script.parallel_ghosts(s) else "none (serial fix)",
+        "write_interval": s.write_interval,
         "started": now(), "finished": "", "wall_seconds": None, "cpu_seconds": None,
         "git_commit": git_commit(),
     }
@@ -72,9 +76,41 @@ def update(case, **entries):
         write(case, r)
 
 
+def boundary_summary(case):
+    """The parallel hard-sphere fix's collisions across subdomain boundaries over this part of the run
+    (post/boundary_collisions.txt, one row a step: outputs 23-33 of docs/fix_hardsphere_louge.md), or
+    None where there is no such file (serial, Hertz, master)."""
+    path = os.path.join(case, liggghts_script.BOUNDARY_STATS_FILE)
+    if not os.path.exists(path):
+        return None
+    rows = []
+    with open(path) as f:
+        for line in f:
+            if line.strip() and not line.startswith("#"):
+                rows.append([float(x) for x in line.split()])
+    steps = [r for r in rows if r[0] > 0]   # step 0 (the setup) has no collision step
+    if not steps:
+        return {"file": liggghts_script.BOUNDARY_STATS_FILE, "steps": 0}
+    n = len(steps)
+    last = steps[-1]
+    return {"file": liggghts_script.BOUNDARY_STATS_FILE, "steps": n,
+            "cross_boundary_per_step": sum(r[1] for r in steps) / n,
+            "one_sided_per_step": sum(r[2] for r in steps) / n,
+            "disagreeing_per_step": sum(r[3] for r in steps) / n,
+            "most_cross_boundary_in_a_step": max(r[1] for r in steps),
+            "most_mismatched_in_a_step": max(r[2] + r[3] for r in steps),
+            "cross_boundary_total": sum(r[1] for r in steps),
+            "mismatched_total": sum(r[2] + r[3] for r in steps),
+            "momentum_imbalance": last[8:11], "energy_imbalance": last[11]}
+
+
 def finish(case, wall, cpu, end_time, np_):
-    """Adds this part's wall and CPU time [s] (the CPU time of all ranks) and marks the finish."""
+    """Adds this part's wall and CPU time [s] (the CPU time of all ranks) and marks the finish; with the
+    parallel hard-sphere fix, its collisions across the subdomain boundaries (boundary_summary)."""
     r = read(case)
+    boundary = boundary_summary(case)
+    if boundary is not None:
+        r["cross_boundary_collisions"] = boundary
     r["wall_seconds"] = (r.get("wall_seconds") or 0) + wall
     r["cpu_seconds"] = (r.get("cpu_seconds") or 0) + cpu
     r["end_time"] = end_time

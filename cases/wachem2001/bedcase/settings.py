@@ -205,15 +205,22 @@ def resolve(values, raw, flags):
     require(s.np <= s.rows, "--np %d: more MPI ranks than the %d rows of gas cells (--cells %d); decomposePar gives each "
             "rank a slab of whole rows, so use --np 1 to %d" % (s.np, s.rows, s.cells, s.rows))
 
+    # where LIGGGHTS runs with --np > 1: slabs (every rank; the hard-sphere fix with parallel ghosts)
+    # or master (rank 0 alone; the serial fix); None on one rank
+    given_particles = values.get("particle_decomposition")
+    require(given_particles is None or s.np > 1, "--particle-decomposition %s: where LIGGGHTS runs on --np N > 1 "
+            "ranks; with --np 1 leave it out" % given_particles)
+    s.particle_decomposition = None if s.np == 1 else (given_particles or "slabs")
+
     # the slabs of the ranks: balanced by the particles where LIGGGHTS runs on every rank; the gas
-    # alone (equal rows) where the hard-sphere fix runs on the master
+    # alone (equal rows) where it runs on the master
     given = values.get("decomposition")
     require(given is None or s.np > 1, "--decomposition %s: the cut of the gas rows between MPI ranks; with --np 1 "
             "leave it out" % given)
-    require(not (given == "balanced" and s.collisions == "hardsphere"),
-            "--decomposition balanced: with --collisions hardsphere the particles run on the master alone "
-            "(particleDecomposition master), the gas alone is decomposed; use equal (or leave the option out)")
-    s.decomposition = None if s.np == 1 else (given or ("equal" if s.collisions == "hardsphere" else "balanced"))
+    require(not (given == "balanced" and s.particle_decomposition == "master"),
+            "--decomposition balanced: with --particle-decomposition master the particles run on the master alone, "
+            "the gas alone is decomposed; use equal (or leave the option out)")
+    s.decomposition = None if s.np == 1 else (given or ("equal" if s.particle_decomposition == "master" else "balanced"))
 
     # coupling models of the coupler (written into couplingProperties only when given)
     s.smoothing = values.get("smoothing")

@@ -97,7 +97,10 @@ def cases(work):
         (["--pressure-solver", "sparseCholesky", "--np", "2"], ["--pressure-solver sparseCholesky", "PCG"]),
         (["--decomposition", "even", "--np", "2", "--collisions", "hertz"], ["--decomposition 'even'", "balanced, equal"]),
         (["--decomposition", "balanced"], ["--decomposition balanced", "--np 1"]),
-        (["--decomposition", "balanced", "--np", "2"], ["--decomposition balanced", "--collisions hardsphere", "use equal"]),
+        (["--decomposition", "balanced", "--np", "2", "--particle-decomposition", "master"],
+         ["--decomposition balanced", "--particle-decomposition master", "use equal"]),
+        (["--particle-decomposition", "master"], ["--particle-decomposition master", "--np 1"]),
+        (["--particle-decomposition", "rank0", "--np", "2"], ["--particle-decomposition 'rank0'", "slabs, master"]),
         (["--seed", "12345"], ["--bed settled", "cases/wachem2001/settle --particles 3110 --seed 12345"]),
         (["--strategy", "3D", "--particles", str(LOOSE_3D), "--bed", "loose"], ["--bed loose", "above the column's 0.5 m"]),
         # a case dictionary

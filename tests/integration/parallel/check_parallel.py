@@ -137,12 +137,14 @@ def main():
               "--time", repr(T), "--write-interval", repr(T / 2), "--no-post"]
     serial, parallel, continued = (os.path.join(work, n) for n in ("np1", "np2", "np2-continued"))
     run([run_script, "--np", "1", "--out", serial] + common)
-    run([run_script, "--np", "2", "--out", parallel] + common)
+    # the particles on the master (the serial, exact hard-sphere fix): the gas alone is decomposed
+    master = ["--particle-decomposition", "master"]
+    run([run_script, "--np", "2", "--out", parallel] + master + common)
     half = "%g" % (T / 2)
     shutil.copytree(parallel, continued)
     for d in [os.path.join(continued, "%g" % T)] + [os.path.join(continued, "processor%d" % i, "%g" % T) for i in (0, 1)]:
         shutil.rmtree(d)
-    run([run_script, "--np", "2", "--out", continued, "--continue"] + common)
+    run([run_script, "--np", "2", "--out", continued, "--continue"] + master + common)
 
     log = open(os.path.join(parallel, "log.lecosimFoam")).read()
     if "LIGGGHTS and the coupler on the master, the gas on 2 ranks" not in log:

@@ -32,9 +32,10 @@ for each decomposition against the serial run:
   comparison gives eps_g 8e-2, U 9e-2, positions 1.5e-5 m, velocities 0.14 (tried);
 * a gas decomposition the coupling cannot follow (columns: simple n (2 1 1)) is refused with a
   message naming the decomposition that would work;
-* fix hardsphere/louge (serial): the run script's --np 2 run puts LIGGGHTS on the master
-  (particleDecomposition master); with slabs the fix refuses two processes (log.liggghts) and the
-  solver's log names particleDecomposition master.
+* fix hardsphere/louge without parallel ghosts (serial): the run script's --np 2
+  --particle-decomposition master run puts LIGGGHTS on the master; with slabs the fix refuses two
+  processes (log.liggghts) and the solver's log names particleDecomposition master (the fix on
+  every rank, parallel ghosts: tests/integration/parallel_hardsphere_coupled).
 The peak resident memory per rank and the halo messages per rank and gas step are printed (the
 solver's log).
 
@@ -240,14 +241,15 @@ def main():
     if not ok:
         failures.append("the decomposition into columns was not refused with '%s ... n (1 2 1)'" % wanted)
 
-    # fix hardsphere/louge is serial: the run script runs it on the master (particleDecomposition
-    # master); with slabs on two ranks the fix refuses, and the solver's log says what to set
+    # fix hardsphere/louge without parallel ghosts is serial: --particle-decomposition master runs it on
+    # the master; with slabs on two ranks it refuses, and the solver's log says what to set
     hard = os.path.join(work, "hardsphere-np2")
-    p = run([run_script, "--collisions", "hardsphere", "--np", "2", "--time", repr(2 * DT), "--write-interval",
-             repr(2 * DT), "--out", hard, "--no-post"], expect_ok=False)
+    p = run([run_script, "--collisions", "hardsphere", "--np", "2", "--particle-decomposition", "master", "--time",
+             repr(2 * DT), "--write-interval", repr(2 * DT), "--out", hard, "--no-post"], expect_ok=False)
     log = open(os.path.join(hard, "log.lecosimFoam")).read() if os.path.exists(os.path.join(hard, "log.lecosimFoam")) else ""
     ok = p.returncode == 0 and "LIGGGHTS and the coupler on the master, the gas on 2 ranks" in log
-    print("%-4s cases/wachem2001/run --np 2 --collisions hardsphere: particleDecomposition master" % ("ok" if ok else "FAIL"))
+    print("%-4s cases/wachem2001/run --np 2 --collisions hardsphere --particle-decomposition master: LIGGGHTS on the "
+          "master" % ("ok" if ok else "FAIL"))
     if not ok:
         failures.append("the run script's hard-sphere run on two ranks did not run LIGGGHTS on the master")
     slabs = os.path.join(work, "hardsphere-slabs")
