@@ -111,11 +111,16 @@ def collision_lines(s, dimension, timestep, stats_file, stiffness=None):
                  "timestep      %s" % fmt(timestep),
                  "fix           integr all hardsphere/louge e %s mu %s xi %s wall_e %s wall_mu %s wall_xi %s rest_velocity %s tc %s%s%s"
                  % (e, mu, xi, e, fmt(s.wall_friction), xi, fmt(s.rest_velocity), tc, wake_keyword,
-                    " parallel ghosts" if parallel_ghosts(s) else ""),
+                    " parallel ghosts overlap allow" if parallel_ghosts(s) else ""),
                  "# The collision statistics, averaged over blocks of 100 steps (docs/fix_hardsphere_louge.md, outputs):",
                  "# collisions per step, the most collisions of one particle, steps cut by the total cap and",
                  "# particles found behind a wall (both cumulative), particles brought to rest by the per-particle cap."]
         if parallel_ghosts(s):
+            lines.insert(lines.index(next(l for l in lines if l.startswith("fix           integr"))),
+                         "# --np > 1: parallel ghosts, the first, non-iterated stage of docs/parallel_collisions.md (not\n"
+                         "# exact). A collision across a subdomain boundary executed on one side only can leave two spheres\n"
+                         "# overlapping (seen in the 3D column at step 38): overlap allow lets them collide at once instead of\n"
+                         "# stopping the run; the one-sided collisions are counted (post/boundary_collisions.txt).")
             lines += ["# With parallel ghosts these are every rank's engine's, ghosts' events included, summed over the",
                       "# ranks: a collision across a subdomain boundary counts on both sides, one between two ghosts on",
                       "# each rank that holds both (docs/fix_hardsphere_louge.md, outputs)."]
