@@ -182,7 +182,7 @@ def write_run_scripts(case_dir, s):
                "thermo_style  custom step atoms ke c_rke f_gas[1] f_gas[2]",
                "thermo        %d" % THERMO_EVERY,
                "thermo_modify lost error norm no", "",
-               "# every 0.02 s of simulated time (dumpEvery: steps, set with the timestep in in.collisions.*).",
+               "# every %s s of simulated time (dumpEvery: steps, set with the timestep in in.collisions.*)." % fmt(s.dump_interval),
                "# Binary legacy VTK (ParaView reads it; post/bedstats.py too, with VTK's reader): the ASCII writer's",
                "# number formatting cost ~67 M instructions per dump, 2.7 % of the main job's time.",
                "dump          particles all custom/vtk ${dumpEvery} post/particles_*.vtk id type x y z vx vy vz %s radius" % dump_columns,

@@ -147,6 +147,8 @@ OPTIONS = [
            "gas time step [s]; also the particle step of the hard-sphere fix (the paper's 1e-4)"),
     Option("--write-interval", Range("a write interval", 0, 1e4, "s", low_open=True), None,
            "OpenFOAM write interval [s] (fields and liggghts.restart)", "a tenth of --time, at least 0.01 s"),
+    Option("--dump-interval", Range("a dump interval", 0, 1e4, "s", low_open=True), 0.02,
+           "interval of LIGGGHTS' particle dumps, post/particles_*.vtk [s]; a whole number of particle steps"),
     Option("--np", Range("a number of MPI ranks", 1, integer=True), 1,
            "MPI ranks (decomposePar into slabs of whole rows, --decomposition); LIGGGHTS on every rank in "
            "its slab (--particle-decomposition)", on_continue=True),

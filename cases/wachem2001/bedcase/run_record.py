@@ -47,7 +47,7 @@ def record(s, decomposition):
         "np": s.np, "decomposition": decomposition or "none (one rank)",
         "particle_decomposition": s.particle_decomposition or "none (one rank)",
         "ghost_cutoff": liggghts_script.ghost_cutoff(s) if liggghts_script.parallel_ghosts(s) else "none (serial fix)",
-        "write_interval": s.write_interval,
+        "write_interval": s.write_interval, "dump_interval": s.dump_interval,
         "started": now(), "finished": "", "wall_seconds": None, "cpu_seconds": None,
         "git_commit": git_commit(),
     }
