@@ -51,6 +51,9 @@ Foam::liggghtsHost::liggghtsHost
         options.inputScript = script;
         options.logFile = runTime.globalPath()/"log.liggghts";
         options.slabCutsY = slabCutsY;
+        // on several ranks LIGGGHTS' screen into the log: its log file is the first process's
+        // alone, and the other processes' warnings and errors (Error::one) go to their screen only
+        options.echoScreen = !slabCutsY.empty();
         const fileName restartPath = restartFile();
         const bool restart = runTime.value() > 0 && isFile(restartPath);
         options.variables = {{"restart", restart ? "1" : "0"},

@@ -104,7 +104,8 @@ std::vector<double> Foam::particleCoupling::slabCuts() const
     rows.rowBlock();
     Info<< "Particles: LIGGGHTS on all " << Pstream::nProcs() << " ranks, its subdomains"
         << " the gas's slabs of rows (couplingProperties particleDecomposition slabs);"
-        << " fix hardsphere/louge runs on one process only: with it use"
+        << " fix hardsphere/louge needs its keyword parallel ghosts here (not exact, its"
+        << " cross-boundary mismatches counted: docs/parallel_collisions.md), without it use"
         << " particleDecomposition master" << nl << endl;
     return rows.rowCutsY();
 }

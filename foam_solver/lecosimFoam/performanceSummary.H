@@ -18,6 +18,18 @@
     List<scalar> rankMemory(Pstream::nProcs(), scalar(0));
     rankMemory[Pstream::myProcNo()] = peakMemory;
     Pstream::gatherList(rankMemory);
+    // every rank's CPU ms per gas step of each phase (with particles on every rank the ranks'
+    // particle phases differ; a rank's MPI waits are CPU too, as Open MPI polls)
+    const double rankPhaseCpu[4] =
+        {gasClock.cpu(), exchangeClock.cpu(), particleClock.cpu(), otherCpu};
+    List<List<scalar>> rankCpuMs(4, List<scalar>(Pstream::nProcs(), scalar(0)));
+    for (int phase = 0; phase < 4; phase++)
+    {
+        rankCpuMs[phase][Pstream::myProcNo()] = 1e3*rankPhaseCpu[phase]/steps;
+        Pstream::gatherList(rankCpuMs[phase]);
+    }
+    const char* phaseKeys[4] =
+        {"gas_cpu_ms_per_rank", "exchange_cpu_ms_per_rank", "particles_cpu_ms_per_rank", "other_cpu_ms_per_rank"};
     const double perSimulatedSecond = simulated > 0 ? loopClock.wall()/simulated : 0;
 
     auto format = [](const char* pattern, double a, double b = 0)
@@ -49,6 +61,15 @@
         Info<< "  peak memory (resident) per rank:";
         for (const scalar m : rankMemory) Info<< format(" %.1f", m).c_str();
         Info<< " MB" << nl;
+        const char* phaseNames[4] = {"gas", "exchange", "particles", "other"};
+        Info<< "  cpu ms per gas step per rank:";
+        for (int phase = 0; phase < 4; phase++)
+        {
+            Info<< " " << phaseNames[phase];
+            for (const scalar ms : rankCpuMs[phase]) Info<< format(" %.3f", ms).c_str();
+            Info<< (phase < 3 ? ";" : "");
+        }
+        Info<< nl;
     }
     Info<< endl;
 
@@ -77,6 +98,12 @@
     entry("exchange_cpu_ms", 1e3*exchangeClock.cpu()/steps);
     entry("particles_cpu_ms", 1e3*particleClock.cpu()/steps);
     entry("other_cpu_ms", 1e3*otherCpu/steps);
+    for (int phase = 0; phase < 4; phase++)
+    {
+        json << "  \"" << phaseKeys[phase] << "\": [";
+        forAll(rankCpuMs[phase], i) json << (i ? ", " : "") << rankCpuMs[phase][i];
+        json << "],\n";
+    }
     json << "  \"peak_memory_mb_per_rank\": [";
     forAll(rankMemory, i) json << (i ? ", " : "") << rankMemory[i];
     json << "],\n";

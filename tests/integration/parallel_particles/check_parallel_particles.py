@@ -262,7 +262,7 @@ def main():
     p = solve(slabs, 2, expect_ok=False)
     fix = "Fix hardsphere/louge runs on one MPI process only (this run has 2)"
     liggghts = open(os.path.join(slabs, "log.liggghts"), errors="replace").read() if os.path.exists(os.path.join(slabs, "log.liggghts")) else ""
-    ok = p.returncode != 0 and fix in liggghts and "with it use particleDecomposition master" in p.stdout
+    ok = p.returncode != 0 and fix in liggghts and "without it use particleDecomposition master" in p.stdout
     print("%-4s hard spheres with particleDecomposition slabs on two ranks refused: %s" % ("ok" if ok else "FAIL", fix))
     if not ok:
         failures.append("hard spheres on two ranks were not refused with '%s' (log.liggghts) and the solver's hint" % fix)
