@@ -253,9 +253,10 @@ def resolve(values, raw, flags):
                 "--%s %.6g: a parameter of the hard-sphere fix; with --collisions %s leave it out"
                 % (key.replace("_", "-"), values.get(key, 0), s.collisions))
     # LIGGGHTS' particle dumps every --dump-interval (0.02 s) of simulated time
+    # (given: a whole number of particle steps; the default is rounded to the nearest)
     s.dump_interval = values.get("dump_interval", BY_DEST["dump_interval"].default)
     ratio = s.dump_interval / s.particle_dt
-    require(ratio >= 1 - 1e-9 and abs(ratio - round(ratio)) <= 1e-6 * ratio,
+    require("dump_interval" not in values or (ratio >= 1 - 1e-9 and abs(ratio - round(ratio)) <= 1e-6 * ratio),
             "--dump-interval %.6g: not a whole number of particle steps (%.6g s; ratio %.6g); valid: n x %.6g s"
             % (s.dump_interval, s.particle_dt, ratio, s.particle_dt))
     s.dump_every = max(1, int(s.dump_interval / s.particle_dt + 0.5))
