@@ -88,7 +88,7 @@ def boundary_summary(case):
         for line in f:
             if line.strip() and not line.startswith("#"):
                 rows.append([float(x) for x in line.split()])
-    steps = [r for r in rows if r[0] > 0]   # step 0 (the setup) has no collision step
+    steps = rows[1:]   # the first row is the setup (LIGGGHTS' run 0) before the first step
     if not steps:
         return {"file": liggghts_script.BOUNDARY_STATS_FILE, "steps": 0}
     n = len(steps)
