@@ -156,7 +156,8 @@ OPTIONS = [
            "placement of the particles on --np N > 1 ranks (couplingProperties particleDecomposition): slabs (LIGGGHTS on every rank, "
            "in the gas's slabs of rows; the hard-sphere fix with parallel ghosts, not exact: its cross-boundary "
            "mismatches are counted, docs/parallel_collisions.md) or master (rank 0 alone, the gas alone decomposed: "
-           "the serial fix, exact)", "slabs with --np > 1", on_continue=True),
+           "the serial fix, exact)", "with --np > 1: slabs for --collisions hertz, master for the hard-sphere fix (the exact "
+           "placement of each)", on_continue=True),
     Option("--decomposition", ["balanced", "equal"], None,
            "cut of the gas rows into the slabs of --np N > 1 ranks (decomposePar method manual, whole rows, rank 0 at "
            "the bottom): balanced (each slab about 1/N of the initial bed's particles, as LIGGGHTS runs on every rank "

@@ -205,12 +205,14 @@ def resolve(values, raw, flags):
     require(s.np <= s.rows, "--np %d: more MPI ranks than the %d rows of gas cells (--cells %d); decomposePar gives each "
             "rank a slab of whole rows, so use --np 1 to %d" % (s.np, s.rows, s.cells, s.rows))
 
-    # where LIGGGHTS runs with --np > 1: slabs (every rank; the hard-sphere fix with parallel ghosts)
-    # or master (rank 0 alone; the serial fix); None on one rank
+    # where LIGGGHTS runs with --np > 1: slabs (every rank; the hard-sphere fix with parallel ghosts,
+    # not exact) or master (rank 0 alone; the serial fix); None on one rank. The default is the exact
+    # one: slabs for LIGGGHTS' own contacts, master for the hard-sphere fix
     given_particles = values.get("particle_decomposition")
     require(given_particles is None or s.np > 1, "--particle-decomposition %s: where LIGGGHTS runs on --np N > 1 "
             "ranks; with --np 1 leave it out" % given_particles)
-    s.particle_decomposition = None if s.np == 1 else (given_particles or "slabs")
+    s.particle_decomposition = None if s.np == 1 else \
+        (given_particles or ("master" if s.collisions == "hardsphere" else "slabs"))
 
     # the slabs of the ranks: balanced by the particles where LIGGGHTS runs on every rank; the gas
     # alone (equal rows) where it runs on the master

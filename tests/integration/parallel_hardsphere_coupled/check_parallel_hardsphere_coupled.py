@@ -51,7 +51,7 @@ G = 9.81
 
 def run_case(run_script, case, np_):
     args = [run_script, "--np", str(np_), "--time", repr(T), "--write-interval", repr(T), "--dump-interval", repr(T),
-            "--out", case, "--no-post"]
+            "--out", case, "--no-post"] + (["--particle-decomposition", "slabs"] if np_ > 1 else [])
     return foamcase.run_captured(args, expect_ok=False)
 
 
