@@ -205,15 +205,24 @@ def resolve(values, raw, flags):
     require(s.np <= s.rows, "--np %d: more MPI ranks than the %d rows of gas cells (--cells %d); decomposePar gives each "
             "rank a slab of whole rows, so use --np 1 to %d" % (s.np, s.rows, s.cells, s.rows))
 
+    # where LIGGGHTS runs with --np > 1: slabs (every rank; the hard-sphere fix with parallel ghosts,
+    # not exact) or master (rank 0 alone; the serial fix); None on one rank. The default is the exact
+    # one: slabs for LIGGGHTS' own contacts, master for the hard-sphere fix
+    given_particles = values.get("particle_decomposition")
+    require(given_particles is None or s.np > 1, "--particle-decomposition %s: where LIGGGHTS runs on --np N > 1 "
+            "ranks; with --np 1 leave it out" % given_particles)
+    s.particle_decomposition = None if s.np == 1 else \
+        (given_particles or ("master" if s.collisions == "hardsphere" else "slabs"))
+
     # the slabs of the ranks: balanced by the particles where LIGGGHTS runs on every rank; the gas
-    # alone (equal rows) where the hard-sphere fix runs on the master
+    # alone (equal rows) where it runs on the master
     given = values.get("decomposition")
     require(given is None or s.np > 1, "--decomposition %s: the cut of the gas rows between MPI ranks; with --np 1 "
             "leave it out" % given)
-    require(not (given == "balanced" and s.collisions == "hardsphere"),
-            "--decomposition balanced: with --collisions hardsphere the particles run on the master alone "
-            "(particleDecomposition master), the gas alone is decomposed; use equal (or leave the option out)")
-    s.decomposition = None if s.np == 1 else (given or ("equal" if s.collisions == "hardsphere" else "balanced"))
+    require(not (given == "balanced" and s.particle_decomposition == "master"),
+            "--decomposition balanced: with --particle-decomposition master the particles run on the master alone, "
+            "the gas alone is decomposed; use equal (or leave the option out)")
+    s.decomposition = None if s.np == 1 else (given or ("equal" if s.particle_decomposition == "master" else "balanced"))
 
     # coupling models of the coupler (written into couplingProperties only when given)
     s.smoothing = values.get("smoothing")
@@ -245,8 +254,14 @@ def resolve(values, raw, flags):
         require(key not in values or s.collisions == "hardsphere",
                 "--%s %.6g: a parameter of the hard-sphere fix; with --collisions %s leave it out"
                 % (key.replace("_", "-"), values.get(key, 0), s.collisions))
-    # dumps every 0.02 s of simulated time
-    s.dump_every = max(1, int(0.02 / s.particle_dt + 0.5))
+    # LIGGGHTS' particle dumps every --dump-interval (0.02 s) of simulated time
+    # (given: a whole number of particle steps; the default is rounded to the nearest)
+    s.dump_interval = values.get("dump_interval", BY_DEST["dump_interval"].default)
+    ratio = s.dump_interval / s.particle_dt
+    require("dump_interval" not in values or (ratio >= 1 - 1e-9 and abs(ratio - round(ratio)) <= 1e-6 * ratio),
+            "--dump-interval %.6g: not a whole number of particle steps (%.6g s; ratio %.6g); valid: n x %.6g s"
+            % (s.dump_interval, s.particle_dt, ratio, s.particle_dt))
+    s.dump_every = max(1, int(s.dump_interval / s.particle_dt + 0.5))
 
     # the bed monitor samples every sampleInterval of the templates, a whole number of gas steps
     sample = monitor_sample_interval()
