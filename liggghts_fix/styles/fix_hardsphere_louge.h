@@ -96,7 +96,7 @@ class FixHardsphereLouge : public Fix {
   // (fix_hardsphere_louge_parallel.cpp): the engine runs on the owned atoms and LIGGGHTS' ghosts
   // in a non-periodic box around the subdomain; only the owned atoms are written back.
   bool parallel_ghosts = false;              // keyword parallel: serial (default) or ghosts
-  static const int kCommValues = 23;         // per ghost: v 3, omega 3, history 9, kick 3, mass, image 3, owner
+  static const int kCommValues = 14 + lecosim::collision::kHistoryValues;  // per ghost: v 3, omega 3, history, kick 3, mass, image 3, owner
   std::vector<double> peratom_extra;         // per local+ghost atom: kick 3, mass, image 3, owner (kExtra)
   std::vector<std::uint8_t> ghostbuf;        // per engine particle: 1 for a ghost
   std::vector<int> ownerbuf;                 // per engine particle: the owner's rank
