@@ -26,7 +26,10 @@ namespace {
 constexpr double width = 0.05, height = 0.5, diameter = 2e-3, skin = 1e-3;
 
 std::string writeBed(int rank, int particles, const std::string& path) {
-  if (rank == 0) {  // the data file of every rank's script
+  // Rank 0 alone writes the data file and the script, then every rank waits for them: a rank that
+  // truncated the script while LIGGGHTS read it on rank 0 gave it an empty one under load (a
+  // processor grid of 0 x 0 x 0).
+  if (rank == 0) {
     std::mt19937 rng(3);
     std::uniform_real_distribution<double> v(-1.5, 1.5);
     std::ofstream f(path + ".data");
@@ -40,19 +43,19 @@ std::string writeBed(int rank, int particles, const std::string& path) {
           << " 0\n";
     f << "\nVelocities\n\n";
     for (int k = 1; k <= particles; ++k) f << k << " " << v(rng) << " " << 4 * v(rng) << " 0 0 0 0\n";
+    std::ofstream s(path);
+    s << "atom_style granular\natom_modify map array\ndimension 2\nboundary p p p\nnewton off\n"
+      << "communicate single vel yes\nunits si\nread_data " << path << ".data\n"
+      << "fix m1 all property/global youngsModulus peratomtype 1e7\n"
+      << "fix m2 all property/global poissonsRatio peratomtype 0.3\n"
+      << "fix m3 all property/global coefficientRestitution peratomtypepair 1 0.9\n"
+      << "fix m4 all property/global coefficientFriction peratomtypepair 1 0.3\n"
+      << "pair_style gran model hertz tangential history\npair_coeff * *\n"
+      << "timestep 1e-5\nneighbor " << skin << " bin\nneigh_modify delay 0\n"
+      << "fix e2d all enforce2d\nfix integr all nve/sphere\n"
+      << "fix gas all couple/gas\nthermo 0\n";
   }
   MPI_Barrier(MPI_COMM_WORLD);
-  std::ofstream s(path);
-  s << "atom_style granular\natom_modify map array\ndimension 2\nboundary p p p\nnewton off\n"
-    << "communicate single vel yes\nunits si\nread_data " << path << ".data\n"
-    << "fix m1 all property/global youngsModulus peratomtype 1e7\n"
-    << "fix m2 all property/global poissonsRatio peratomtype 0.3\n"
-    << "fix m3 all property/global coefficientRestitution peratomtypepair 1 0.9\n"
-    << "fix m4 all property/global coefficientFriction peratomtypepair 1 0.3\n"
-    << "pair_style gran model hertz tangential history\npair_coeff * *\n"
-    << "timestep 1e-5\nneighbor " << skin << " bin\nneigh_modify delay 0\n"
-    << "fix e2d all enforce2d\nfix integr all nve/sphere\n"
-    << "fix gas all couple/gas\nthermo 0\n";
   return path;
 }
 
