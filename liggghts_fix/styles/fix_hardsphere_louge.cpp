@@ -367,13 +367,7 @@ void FixHardsphereLouge::initial_integrate(int /*vflag*/)
                                        v[nlocal - 1] == v[0] + 3 * (nlocal - 1) &&
                                        omega[nlocal - 1] == omega[0] + 3 * (nlocal - 1)));
   const int nh = col::kHistoryValues;
-  if (!direct) {
-    xbuf.resize(3 * n);
-    vbuf.resize(3 * n);
-    wbuf.resize(3 * n);
-    rbuf.resize(n);
-    hbuf.resize(nh * n);
-  }
+  if (!direct) resize_copies(n);
   mbuf.resize(n);
   idbuf.resize(n);
   kbuf.resize(3 * n);
@@ -386,15 +380,7 @@ void FixHardsphereLouge::initial_integrate(int /*vflag*/)
     // gets every atom's kick; only the awake ones get it here (an asleep atom stays at rest unless
     // the engine wakes it: docs/fix_hardsphere_louge.md, sleeping).
     kick_atom(i, dt, &kbuf[3 * a]);
-    if (!direct) {
-      for (int k = 0; k < 3; k++) {
-        xbuf[3 * a + k] = x[i][k];
-        vbuf[3 * a + k] = v[i][k];
-        wbuf[3 * a + k] = omega[i][k];
-      }
-      rbuf[a] = radius[i];
-      for (int k = 0; k < nh; k++) hbuf[nh * a + k] = history[i][k];
-    }
+    if (!direct) copy_in(a, i);
     // The collisions need the mass of the SPHERE, pi d^3 rho / 6, in 2D too.
     mbuf[a] = col::sphere_mass(density[i], radius[i]);
     // The atom ID orders events at the same time, so that the result does not depend on the
@@ -441,6 +427,32 @@ void FixHardsphereLouge::initial_integrate(int /*vflag*/)
 
   if (!direct) write_back(n);  // else the engine wrote into LIGGGHTS' arrays
   step_cpu_ms = 1e3 * (lecosim::coupler::threadCpuSeconds() - cpu_start);
+}
+
+/* ----------------------------------------------------------------------
+   The copies the engine works on when it cannot use LIGGGHTS' arrays (a group, or ghosts):
+   sized for n atoms; atom i's state into slot a.
+------------------------------------------------------------------------- */
+
+void FixHardsphereLouge::resize_copies(size_t n)
+{
+  xbuf.resize(3 * n);
+  vbuf.resize(3 * n);
+  wbuf.resize(3 * n);
+  rbuf.resize(n);
+  hbuf.resize(static_cast<size_t>(col::kHistoryValues) * n);
+}
+
+void FixHardsphereLouge::copy_in(size_t a, int i)
+{
+  const int nh = col::kHistoryValues;
+  for (int k = 0; k < 3; k++) {
+    xbuf[3 * a + k] = atom->x[i][k];
+    vbuf[3 * a + k] = atom->v[i][k];
+    wbuf[3 * a + k] = atom->omega[i][k];
+  }
+  rbuf[a] = atom->radius[i];
+  for (int k = 0; k < nh; k++) hbuf[nh * a + k] = history[i][k];
 }
 
 /* ----------------------------------------------------------------------

@@ -115,6 +115,8 @@ class FixHardsphereLouge : public Fix {
                               const lecosim::collision::Domain &local);
   std::vector<int> neighbour_ranks() const;
   void sum_stats_over_ranks(size_t n_owned);
+  void resize_copies(size_t n);         // xbuf, vbuf, wbuf, rbuf, hbuf for n atoms
+  void copy_in(size_t a, int i);        // atom i's x, v, omega, radius, history into copy slot a
   void write_back(size_t n);  // x, v, omega, history of index[0..n) from the engine's copies
   void kick_atom(int i, double dt, double *ki);  // v, omega += the force's (awake atoms); ki = dt f / m
 

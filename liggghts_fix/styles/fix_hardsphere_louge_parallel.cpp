@@ -236,9 +236,6 @@ void FixHardsphereLouge::parallel_step(double dt, double start_time)
   const int nall = nlocal + atom->nghost;
   const int *mask = atom->mask;
   const int *tag = atom->tag;
-  double **x = atom->x;
-  double **v = atom->v;
-  double **omega = atom->omega;
   const double *radius = atom->radius;
 
   // the owned atoms' kick, then their state to the ghosts
@@ -261,12 +258,7 @@ void FixHardsphereLouge::parallel_step(double dt, double start_time)
   for (int i = nlocal; i < nall; i++)
     if (mask[i] & groupbit) index.push_back(i);
   const size_t n = index.size();
-  const int nh = col::kHistoryValues;
-  xbuf.resize(3 * n);
-  vbuf.resize(3 * n);
-  wbuf.resize(3 * n);
-  rbuf.resize(n);
-  hbuf.resize(nh * n);
+  resize_copies(n);
   mbuf.resize(n);
   idbuf.resize(n);
   kbuf.resize(3 * n);
@@ -275,14 +267,8 @@ void FixHardsphereLouge::parallel_step(double dt, double start_time)
   for (size_t a = 0; a < n; a++) {
     const int i = index[a];
     const double *e = &peratom_extra[kExtra * i];
-    for (int k = 0; k < 3; k++) {
-      xbuf[3 * a + k] = x[i][k];
-      vbuf[3 * a + k] = v[i][k];
-      wbuf[3 * a + k] = omega[i][k];
-      kbuf[3 * a + k] = e[k];
-    }
-    rbuf[a] = radius[i];
-    for (int k = 0; k < nh; k++) hbuf[nh * a + k] = history[i][k];
+    copy_in(a, i);
+    for (int k = 0; k < 3; k++) kbuf[3 * a + k] = e[k];
     mbuf[a] = e[kExtraMass];
     const double *image = e + kExtraImage;
     for (int k = 0; k < 3; k++)
