@@ -402,17 +402,8 @@ void FixHardsphereLouge::initial_integrate(int /*vflag*/)
   try {
     engine->step(dt, p, start_time);
   } catch (const col::StateError &e) {
-    // Thrown before the step changed anything. Name the atoms by their IDs: the engine's indices
-    // are positions in the group's list of atoms (index).
-    std::string msg = "Fix hardsphere/louge: ";
-    if (!e.particles().empty()) {
-      msg += e.particles().size() > 1 ? "atom IDs" : "atom ID";
-      for (size_t k = 0; k < e.particles().size(); k++)
-        msg += (k ? " and " : " ") + std::to_string(atom->tag[index[e.particles()[k]]]);
-      msg += ": ";
-    }
-    msg += e.what();
-    error->all(FLERR, msg.c_str());
+    // Thrown before the step changed anything.
+    error->all(FLERR, state_error_message(e, n).c_str());
   } catch (const lecosim::coupler::InputError &e) {
     error->all(FLERR, (std::string("Fix hardsphere/louge: ") + e.what()).c_str());
   }
@@ -427,6 +418,25 @@ void FixHardsphereLouge::initial_integrate(int /*vflag*/)
 
   if (!direct) write_back(n);  // else the engine wrote into LIGGGHTS' arrays
   step_cpu_ms = 1e3 * (lecosim::coupler::threadCpuSeconds() - cpu_start);
+}
+
+/* ----------------------------------------------------------------------
+   The engine's state error with the atoms named by their IDs: the engine's indices are positions
+   in the list of participants (index); those from n_owned on are ghosts (parallel ghosts).
+------------------------------------------------------------------------- */
+
+std::string FixHardsphereLouge::state_error_message(const col::StateError &e, size_t n_owned) const
+{
+  std::string msg = "Fix hardsphere/louge: ";
+  if (!e.particles().empty()) {
+    msg += e.particles().size() > 1 ? "atom IDs" : "atom ID";
+    for (size_t k = 0; k < e.particles().size(); k++) {
+      const size_t a = e.particles()[k];
+      msg += (k ? " and " : " ") + std::to_string(atom->tag[index[a]]) + (a >= n_owned ? " (a ghost)" : "");
+    }
+    msg += ": ";
+  }
+  return msg + e.what();
 }
 
 /* ----------------------------------------------------------------------

@@ -30,10 +30,12 @@ FixStyle(hardsphere/louge,FixHardsphereLouge)
 #include <cstdint>
 #include <cstdio>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "fix.h"
 #include "lecosim/collision/engine.hpp"
+#include "lecosim/collision/error.hpp"
 
 namespace LAMMPS_NS {
 
@@ -117,6 +119,8 @@ class FixHardsphereLouge : public Fix {
   void sum_stats_over_ranks(size_t n_owned);
   void resize_copies(size_t n);         // xbuf, vbuf, wbuf, rbuf, hbuf for n atoms
   void copy_in(size_t a, int i);        // atom i's x, v, omega, radius, history into copy slot a
+  // the engine's state error naming the atoms by ID (those at index positions >= n_owned: ghosts)
+  std::string state_error_message(const lecosim::collision::StateError &e, size_t n_owned) const;
   void write_back(size_t n);  // x, v, omega, history of index[0..n) from the engine's copies
   void kick_atom(int i, double dt, double *ki);  // v, omega += the force's (awake atoms); ki = dt f / m
 

@@ -308,17 +308,7 @@ void FixHardsphereLouge::parallel_step(double dt, double start_time)
   try {
     engine->step(dt, p, start_time);
   } catch (const col::StateError &e) {
-    std::string msg = "Fix hardsphere/louge: ";
-    if (!e.particles().empty()) {
-      msg += e.particles().size() > 1 ? "atom IDs" : "atom ID";
-      for (size_t k = 0; k < e.particles().size(); k++) {
-        const size_t a = e.particles()[k];
-        msg += (k ? " and " : " ") + std::to_string(tag[index[a]]) + (a >= n_owned ? " (a ghost)" : "");
-      }
-      msg += ": ";
-    }
-    msg += e.what();
-    error->one(FLERR, msg.c_str());
+    error->one(FLERR, state_error_message(e, n_owned).c_str());
   } catch (const lecosim::coupler::InputError &e) {
     error->one(FLERR, (std::string("Fix hardsphere/louge: ") + e.what()).c_str());
   }
